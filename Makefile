@@ -1,0 +1,35 @@
+# BakeBot: `make demo` sets everything up and cooks the bundled recipe; `make test` runs the checks.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test check lint typecheck pytest model clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/bakebot demo
+
+test: check pytest
+
+check: lint typecheck
+
+lint: $(STAMP)
+	$(BIN)/ruff check src tests
+
+typecheck: $(STAMP)
+	$(BIN)/mypy
+
+pytest: $(STAMP)
+	$(BIN)/pytest -q
+
+model: $(STAMP)
+	$(BIN)/bakebot train --corpus $(or $(CORPUS),../shared/corpus)/bakebot/train --features full --seed 0 -o src/bakebot/data/model.json
+
+clean:
+	rm -rf $(VENV) build *.egg-info src/*.egg-info

@@ -1,0 +1,45 @@
+"""The ``bakebot`` command. Each subcommand is a thin wrapper over one library function.
+
+Errors the library raises on purpose (:class:`BakebotError`) become one line on stderr
+and exit status 2; nothing else in the package prints or exits.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import typer
+
+from bakebot.errors import BakebotError
+
+app = typer.Typer(
+    name="bakebot",
+    help="Read a recipe, infer its kitchen actions, plan them as baking primitives and cook them.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+
+def _register() -> None:
+    # Imported here so that each module adds its commands to ``app``.
+    from bakebot.cli import corpus as _corpus
+    from bakebot.cli import demo as _demo
+
+    for module in (_corpus, _demo):
+        module.register(app)
+
+
+_register()
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Entry point of the console script."""
+    try:
+        app(args=argv, standalone_mode=True)
+    except BakebotError as e:
+        print(f"bakebot: {e}", file=sys.stderr)
+        raise SystemExit(2) from None
+    except KeyboardInterrupt:
+        print("bakebot: interrupted", file=sys.stderr)
+        raise SystemExit(130) from None

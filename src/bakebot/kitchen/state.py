@@ -1,0 +1,212 @@
+"""The kitchen state-action space (paper 4.1, extended as in ANNOTATION.md).
+
+A :class:`KitchenState` is an immutable, hashable value; :func:`actions` enumerates what
+is allowed in a state and :func:`apply` returns the next state, or raises
+:class:`PreconditionError` naming the broken rule. Both are pure functions.
+
+The kitchen is *mise en place*: each ingredient line sits in its own bowl; beside them
+one mixing bowl, one pan and one oven.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field, replace
+
+from bakebot.errors import PreconditionError
+from bakebot.kitchen.actions import LEGACY_KINDS, Action, Kind
+
+Number = int | float
+
+
+@dataclass(frozen=True, slots=True)
+class ActionSpace:
+    """Which actions exist, and how strict the oven is.
+
+    ``paper`` is the paper's robot (pour, mix, scrape, preheat, bake; a bake needs only a
+    full pan), ``extended`` adds grease, wait and human and requires a preheated oven, as
+    ANNOTATION.md says.
+
+    ``bakebot-2012`` is the space the 2012 corpus was annotated in: the paper's actions
+    plus its unsupported ones (noop, grease, frost, melt, line) as always-allowed steps
+    that change nothing. Its annotators did not hold scrape and bake to the paper's
+    preconditions on the bowl and the pan (fudge-crinkles scrapes twice,
+    healthy-turkey-meatloaf and pan-fudge-cake bake a pan nothing was scraped into), so
+    that space does not check them; ``paper-2012`` is the same looseness with only the
+    paper's five actions, the space a model searches on that corpus.
+    """
+
+    name: str
+    kinds: frozenset[Kind]
+    bake_needs_preheat: bool
+    bake_needs_pan: bool = True
+    scrape_needs_bowl: bool = True
+    grease_needs_empty_pan: bool = True
+
+    def allows(self, kind: Kind) -> bool:
+        return kind in self.kinds
+
+
+_PAPER_KINDS = frozenset({Kind.POUR, Kind.MIX, Kind.SCRAPE, Kind.PREHEAT, Kind.BAKE})
+
+PAPER = ActionSpace("paper", _PAPER_KINDS, bake_needs_preheat=False)
+EXTENDED = ActionSpace(
+    "extended", _PAPER_KINDS | {Kind.GREASE, Kind.WAIT, Kind.HUMAN}, bake_needs_preheat=True
+)
+_LOOSE = {"bake_needs_preheat": False, "bake_needs_pan": False, "scrape_needs_bowl": False}
+LEGACY_2012 = ActionSpace(
+    "bakebot-2012", _PAPER_KINDS | LEGACY_KINDS | {Kind.GREASE}, grease_needs_empty_pan=False, **_LOOSE
+)
+PAPER_2012 = ActionSpace("paper-2012", _PAPER_KINDS, **_LOOSE)
+
+SPACES = {s.name: s for s in (PAPER, EXTENDED, LEGACY_2012, PAPER_2012)}
+
+
+@dataclass(frozen=True, slots=True)
+class KitchenState:
+    """Everything the action language can change.
+
+    ``unused`` keeps the ingredient-list order (groups pour in that order); ``bowl`` and
+    ``pan`` keep the order things went in. ``oven_temp`` is ``None`` until a preheat that
+    names a temperature; ``preheated`` says whether any preheat happened. ``elapsed``
+    counts the minutes of ``wait`` and ``bake``; ``asked`` counts the human's steps.
+    """
+
+    unused: tuple[str, ...]
+    bowl: tuple[str, ...] = ()
+    mixed: bool = False
+    pan: tuple[str, ...] = ()
+    greased: bool = False
+    baked: bool = False
+    oven: tuple[str, ...] = ()
+    preheated: bool = False
+    oven_temp: Number | None = None
+    elapsed: Number = 0
+    asked: int = 0
+    ingredients: tuple[str, ...] = field(default=(), compare=False, hash=False)
+
+    @classmethod
+    def initial(cls, ingredients: Iterable[str]) -> KitchenState:
+        """The kitchen before the first step: every ingredient in its own bowl."""
+        ids = tuple(ingredients)
+        if len(set(ids)) != len(ids):
+            dupes = sorted({i for i in ids if ids.count(i) > 1})
+            raise ValueError(f"ingredient ids must be unique; repeated: {', '.join(dupes)}")
+        return cls(unused=ids, ingredients=ids)
+
+    @property
+    def used(self) -> tuple[str, ...]:
+        return tuple(i for i in self.ingredients if i not in self.unused)
+
+    def describe(self) -> str:
+        """One line a person can read."""
+        oven = "off" if not self.preheated else f"{self.oven_temp if self.oven_temp is not None else '?'}F"
+        pan = ",".join(self.pan) or "empty"
+        return (
+            f"unused=[{','.join(self.unused)}] bowl=[{','.join(self.bowl)}]{' mixed' if self.mixed else ''} "
+            f"pan=[{pan}]{' greased' if self.greased else ''}{' baked' if self.baked else ''} "
+            f"oven={oven} t={self.elapsed}min"
+        )
+
+
+def check(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) -> str | None:
+    """The broken precondition of ``action`` in ``state``, or ``None`` when it is allowed."""
+    kind = action.kind
+    if not space.allows(kind):
+        return f"the {space.name} action space has no {kind.value}()"
+    if kind is Kind.POUR:
+        ing = action.arg
+        if ing not in state.ingredients:
+            return f"{ing!r} is not an ingredient of this recipe"
+        if ing not in state.unused:
+            return f"{ing!r} was already poured"
+        return None
+    if kind is Kind.MIX or (kind is Kind.SCRAPE and space.scrape_needs_bowl):
+        return None if state.bowl else "the mixing bowl is empty"
+    if kind is Kind.PREHEAT:
+        return None if not state.oven else "the oven is not empty"
+    if kind is Kind.BAKE:
+        if state.oven:
+            return "the oven is not empty"
+        if space.bake_needs_preheat and not state.preheated:
+            return "the oven was never preheated"
+        if space.bake_needs_pan and not state.pan:
+            return "the pan is empty"
+        return None
+    if kind is Kind.GREASE and space.grease_needs_empty_pan:
+        return None if not state.pan else "the pan is not empty"
+    return None  # wait, human and the 2012 no-ops are always allowed
+
+
+def apply(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) -> KitchenState:
+    """The state after ``action``; raises :class:`PreconditionError` when it is not allowed."""
+    broken = check(state, action, space)
+    if broken is not None:
+        raise PreconditionError(str(action), broken)
+    return _transition(state, action, space)
+
+
+def _transition(state: KitchenState, action: Action, space: ActionSpace) -> KitchenState:
+    kind = action.kind
+    if kind is Kind.POUR:
+        ing = str(action.arg)
+        return replace(
+            state, unused=tuple(i for i in state.unused if i != ing), bowl=(*state.bowl, ing), mixed=False
+        )
+    if kind is Kind.MIX:
+        return replace(state, mixed=True)
+    if kind is Kind.SCRAPE:
+        return replace(state, pan=(*state.pan, *state.bowl), bowl=(), mixed=False)
+    if kind is Kind.PREHEAT:
+        temp = action.arg if isinstance(action.arg, int | float) else None
+        return replace(state, preheated=True, oven_temp=temp)
+    if kind is Kind.BAKE:
+        minutes = action.arg if isinstance(action.arg, int | float) else 0
+        return replace(state, baked=True, elapsed=state.elapsed + minutes)
+    if kind is Kind.GREASE:
+        return replace(state, greased=True) if space.grease_needs_empty_pan else state
+    if kind is Kind.WAIT:
+        minutes = action.arg if isinstance(action.arg, int | float) else 0
+        return replace(state, elapsed=state.elapsed + minutes)
+    if kind is Kind.HUMAN:
+        return replace(state, asked=state.asked + 1)
+    return state  # the 2012 no-ops
+
+
+def actions(
+    state: KitchenState,
+    space: ActionSpace = EXTENDED,
+    temperatures: Iterable[int] = (),
+    minutes: Iterable[int] = (),
+) -> Iterator[Action]:
+    """Every action allowed in ``state``.
+
+    Numeric arguments are open-ended, so ``preheat``, ``bake`` and ``wait`` are offered
+    without a number and with each of the candidate ``temperatures`` or ``minutes``
+    (read from the text by the language model).
+    """
+    temps = tuple(dict.fromkeys(temperatures))
+    mins = tuple(dict.fromkeys(minutes))
+    for kind in Kind:
+        if not space.allows(kind) or kind in LEGACY_KINDS:
+            continue
+        if kind is Kind.POUR:
+            candidates: tuple[Action, ...] = tuple(Action(kind, i) for i in state.unused)
+        elif kind is Kind.PREHEAT:
+            candidates = (Action(kind), *(Action(kind, t) for t in temps))
+        elif kind in (Kind.BAKE, Kind.WAIT):
+            candidates = (Action(kind), *(Action(kind, m) for m in mins))
+        else:
+            candidates = (Action(kind),)
+        for a in candidates:
+            if check(state, a, space) is None:
+                yield a
+
+
+def run(
+    state: KitchenState, steps: Iterable[Action], space: ActionSpace = EXTENDED
+) -> KitchenState:
+    """Apply ``steps`` in order."""
+    for a in steps:
+        state = apply(state, a, space)
+    return state
