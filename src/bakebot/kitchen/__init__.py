@@ -15,6 +15,7 @@ from bakebot.kitchen.actions import (
     scrape,
     wait,
 )
+from bakebot.kitchen.plan import ActionPlan, SentenceActions
 from bakebot.kitchen.state import (
     EXTENDED,
     LEGACY_2012,
@@ -34,8 +35,10 @@ __all__ = [
     "LEGACY_2012",
     "PAPER",
     "PAPER_2012",
+    "SentenceActions",
     "SPACES",
     "Action",
+    "ActionPlan",
     "ActionSpace",
     "Kind",
     "KitchenState",
