@@ -1,0 +1,124 @@
+"""The contract between the executor and a robot (paper 4.4).
+
+A driver for a real robot (ROS or other) implements :class:`Robot`; the simulated kitchen
+(:mod:`bakebot.robot.sim`) is one implementation and :class:`~bakebot.robot.faults.FaultInjector`
+wraps any implementation. The executor only ever talks to this interface:
+
+* :meth:`Robot.perceive` looks at the table and returns the objects found, merged over
+  several views, each with the name the ingredient-resolution mapping gives it;
+* :meth:`Robot.predicates` returns the Boolean planning predicates that hold now, in the
+  vocabulary of the PDDL domain (``bakebot.plan.vocabulary``);
+* :meth:`Robot.execute` runs one motion primitive and says how it went: done, failed with
+  a reason (the world may have changed; estimate it again and replan), or a fault that
+  ends the run;
+* :meth:`Robot.clock` is the robot's clock in minutes since the run started;
+* :meth:`Robot.assisted` tells the robot that the human partner did a step, so that it can
+  account for it (a real driver waits for the partner and looks again; the simulator
+  changes its world as the partner's hands would).
+
+A driver must not print, exit or block on a human; it raises nothing for an ordinary
+failure (that is an :class:`Outcome`), only :class:`~bakebot.errors.BakebotError` for a
+request it cannot understand.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, Protocol, runtime_checkable
+
+Atom = tuple[str, ...]
+
+
+class Status(enum.Enum):
+    """How a motion primitive ended."""
+
+    SUCCESS = "success"
+    #: it did not reach its effects; the run goes on after the state is estimated again
+    FAILURE = "failure"
+    #: something happened that ends the run unless a human steps in (a spill, batter on the floor)
+    FAULT = "fault"
+
+
+@dataclass(frozen=True, slots=True)
+class Outcome:
+    """The result of one motion primitive: its status, why, and the minutes it took."""
+
+    status: Status
+    minutes: float = 0.0
+    reason: str = ""
+    #: the name of the injected fault or the physical cause (``grasp-blocked``), if any
+    cause: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.status is Status.SUCCESS
+
+
+@dataclass(frozen=True, slots=True)
+class Detection:
+    """One point-cloud cluster seen from one view: its centre and radius on the table, in metres."""
+
+    view: int
+    x: float
+    y: float
+    radius: float
+
+
+@dataclass(frozen=True, slots=True)
+class DetectedObject:
+    """An object on the table after merging the views, with the name the mapping gives it."""
+
+    name: str
+    x: float
+    y: float
+    radius: float
+    detections: int
+
+
+@runtime_checkable
+class Robot(Protocol):
+    """What the executor needs from a robot. See the module docstring for the contract."""
+
+    def perceive(self) -> tuple[DetectedObject, ...]:
+        """The objects on the table now (noisy), merged over several views and named."""
+        ...
+
+    def predicates(self) -> frozenset[Atom]:
+        """The Boolean planning predicates true now, e.g. ``("in", "butter", "mixing-bowl")``."""
+        ...
+
+    def execute(self, operator: str, args: tuple[str, ...], params: Mapping[str, Any] | None = None) -> Outcome:
+        """Run one motion primitive (a ground operator of the domain) with its parameters.
+
+        ``params`` carries what the symbolic plan leaves open, e.g. ``{"grasp": "6"}``, the
+        o'clock position of a bowl grasp.
+        """
+        ...
+
+    def clock(self) -> float:
+        """Minutes since the start of the run."""
+        ...
+
+    def assisted(self, goal: frozenset[Atom], minutes: float) -> None:
+        """The human partner made ``goal`` true, taking ``minutes``."""
+        ...
+
+
+@runtime_checkable
+class Snapshotting(Protocol):
+    """A robot whose whole state (world and random generators) can be saved and restored."""
+
+    def snapshot(self) -> dict[str, Any]: ...
+
+    def restore(self, data: Mapping[str, Any]) -> None: ...
+
+
+@dataclass(frozen=True, slots=True)
+class GraspChoice:
+    """A grasp position the planner may use, with the reason it is excluded, if it is."""
+
+    position: str
+    free: bool
+    reason: str = field(default="")
