@@ -116,11 +116,11 @@ def check(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) ->
         return f"the {space.name} action space has no {kind.value}()"
     if kind is Kind.POUR:
         ing = action.arg
-        if ing not in state.ingredients:
-            return f"{ing!r} is not an ingredient of this recipe"
-        if ing not in state.unused:
+        if ing in state.unused:
+            return None
+        if ing in state.ingredients or ing in state.bowl or ing in state.pan:
             return f"{ing!r} was already poured"
-        return None
+        return f"{ing!r} is not an ingredient of this recipe"
     if kind is Kind.MIX or (kind is Kind.SCRAPE and space.scrape_needs_bowl):
         return None if state.bowl else "the mixing bowl is empty"
     if kind is Kind.PREHEAT:
