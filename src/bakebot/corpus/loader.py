@@ -116,6 +116,8 @@ def load_recipe(path: str | Path) -> CorpusRecipe:
         data = json.loads(raw)
     except json.JSONDecodeError as e:
         raise CorpusError(name, f"bad JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
+    except RecursionError:
+        raise CorpusError(name, "bad JSON: nested too deeply to read") from None
     return recipe_from_dict(data, name)
 
 
