@@ -12,6 +12,8 @@ wraps any implementation. The executor only ever talks to this interface:
   a reason (the world may have changed; estimate it again and replan), or a fault that
   ends the run;
 * :meth:`Robot.clock` is the robot's clock in minutes since the run started;
+* :meth:`Robot.begin` marks the start of a baking primitive (outcome predicates such as
+  ``mixed`` hold only inside the primitive that made them);
 * :meth:`Robot.assisted` tells the robot that the human partner did a step, so that it can
   account for it (a real driver waits for the partner and looks again; the simulator
   changes its world as the partner's hands would).
@@ -99,6 +101,11 @@ class Robot(Protocol):
 
     def clock(self) -> float:
         """Minutes since the start of the run."""
+        ...
+
+    def begin(self) -> None:
+        """A new baking primitive starts: the outcome predicates of the last one
+        (``mixed``, ``oven-set``, ``baked``, ``waited``) are no longer reported."""
         ...
 
     def assisted(self, goal: frozenset[Atom], minutes: float) -> None:

@@ -1,0 +1,25 @@
+"""The robot: the interface the executor drives, a simulated kitchen robot, fault injection."""
+
+from bakebot.robot.faults import FaultInjector, FaultProfile, FaultSpec, load_fault_profile
+from bakebot.robot.interface import Atom, DetectedObject, Detection, Outcome, Robot, Snapshotting, Status
+from bakebot.robot.sim import Disturbable, SimulatedRobot, load_durations
+from bakebot.robot.world import Durations, World
+
+__all__ = [
+    "Atom",
+    "DetectedObject",
+    "Detection",
+    "Disturbable",
+    "Durations",
+    "FaultInjector",
+    "FaultProfile",
+    "FaultSpec",
+    "Outcome",
+    "Robot",
+    "SimulatedRobot",
+    "Snapshotting",
+    "Status",
+    "World",
+    "load_durations",
+    "load_fault_profile",
+]

@@ -1,0 +1,110 @@
+"""The simulated robot: a stateful adapter around the pure kitchen physics of :mod:`world`.
+
+:class:`SimulatedRobot` keeps the current :class:`~bakebot.robot.world.World`, its belief
+about where the objects stand (the latest perception of each), and one seeded random
+generator for perception noise and motion durations. It implements
+:class:`~bakebot.robot.interface.Robot` and, for the fault injector,
+:class:`Disturbable`.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any, Protocol, runtime_checkable
+
+from bakebot.errors import ConfigError
+from bakebot.robot import world as W
+from bakebot.robot.interface import Atom, DetectedObject, Outcome
+from bakebot.robot.perception import perceive
+
+
+@runtime_checkable
+class Disturbable(Protocol):
+    """What a fault injector needs from the robot it wraps: things going wrong, and expected times."""
+
+    def disturb(self, event: str, minutes: float = 0.0) -> None: ...
+
+    def expected_minutes(self, operator: str) -> float: ...
+
+
+def load_durations(path: str | Path | None = None) -> W.Durations:
+    """Minutes per motion primitive from a durations file (default: the shipped one)."""
+    if path is None:
+        from bakebot.data import data_path
+
+        path = data_path("profiles", "durations.json")
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+        minutes = {op: (float(v["mean"]), float(v["sd"])) for op, v in data["operators"].items()}
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        problem = f"cannot read the durations: {e}; expected {{operators: {{name: {{mean, sd}}}}}}"
+        raise ConfigError(f"{path}: {problem}") from None
+    return W.Durations(minutes)
+
+
+class SimulatedRobot:
+    """A robot in the simulated kitchen of ``ingredients`` (one bowl each, in list order)."""
+
+    def __init__(self, ingredients: Sequence[str], durations: W.Durations | None = None, seed: int = 0) -> None:
+        self.ingredients = tuple(ingredients)
+        self.durations = durations if durations is not None else load_durations()
+        self.world = W.World.initial(self.ingredients)
+        self.rng = random.Random(seed)
+        self._belief: dict[str, DetectedObject] = {}
+
+    # --- Robot ---------------------------------------------------------------------------
+    def perceive(self) -> tuple[DetectedObject, ...]:
+        found = perceive(self.world.on_table(), self.world.items, self.rng)
+        for obj in found:
+            self._belief[obj.name] = obj
+        return found
+
+    def predicates(self) -> frozenset[Atom]:
+        standing = {p.name for p in self.world.on_table()}
+        belief = [o for name, o in self._belief.items() if name in standing]
+        return W.predicates(self.world, belief)
+
+    def execute(self, operator: str, args: tuple[str, ...], params: Mapping[str, Any] | None = None) -> Outcome:
+        self.world, outcome = W.transition(self.world, operator, args, params or {}, self.durations, self.rng)
+        return outcome
+
+    def clock(self) -> float:
+        return self.world.clock
+
+    def begin(self) -> None:
+        self.world = W.clear_outcomes(self.world)
+
+    def assisted(self, goal: frozenset[Atom], minutes: float) -> None:
+        self.world = W.assist(self.world, goal, self.ingredients, minutes)
+
+    # --- Disturbable ---------------------------------------------------------------------
+    def disturb(self, event: str, minutes: float = 0.0) -> None:
+        self.world = W.disturb(self.world, event, minutes)
+
+    def expected_minutes(self, operator: str) -> float:
+        return self.durations.mean(operator)
+
+    # --- Snapshotting --------------------------------------------------------------------
+    def snapshot(self) -> dict[str, Any]:
+        return {
+            "world": self.world.to_json(),
+            "rng": _rng_state(self.rng),
+            "belief": [[o.name, o.x, o.y, o.radius, o.detections] for o in self._belief.values()],
+        }
+
+    def restore(self, data: Mapping[str, Any]) -> None:
+        self.world = W.World.from_json(data["world"])
+        _set_rng_state(self.rng, data["rng"])
+        self._belief = {n: DetectedObject(n, x, y, r, d) for n, x, y, r, d in data["belief"]}
+
+
+def _rng_state(rng: random.Random) -> list[Any]:
+    version, internal, gauss = rng.getstate()
+    return [version, list(internal), gauss]
+
+
+def _set_rng_state(rng: random.Random, state: Sequence[Any]) -> None:
+    rng.setstate((state[0], tuple(state[1]), state[2]))
