@@ -1,0 +1,57 @@
+"""Checkpoints: the whole state of a run, written atomically after every baking primitive.
+
+A checkpoint holds what is needed to go on as if nothing had stopped: the robot's world
+and random generators, the injector's generator, the position in the plan, the log and
+the records so far. It is JSON, written to a temporary file beside the target and moved
+into place with :func:`os.replace`, so a reader sees the old file or the new one, never
+half of one.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from bakebot.errors import BakebotError
+
+CHECKPOINT = "checkpoint.json"
+VERSION = 1
+
+
+def write_json_atomic(path: str | Path, data: Any) -> None:
+    """Write ``data`` as JSON to ``path`` atomically (temporary file, flush, fsync, replace)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            json.dump(data, f, indent=1, sort_keys=True)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save(run_dir: str | Path, data: dict[str, Any]) -> Path:
+    path = Path(run_dir) / CHECKPOINT
+    write_json_atomic(path, {"version": VERSION, **data})
+    return path
+
+
+def load(run_dir: str | Path) -> dict[str, Any]:
+    """The checkpoint of ``run_dir``; raises :class:`BakebotError` naming the problem."""
+    path = Path(run_dir) / CHECKPOINT
+    if not path.is_file():
+        raise BakebotError(f"{run_dir}: no {CHECKPOINT}; expected the folder of an interrupted run")
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:
+        raise BakebotError(f"{path}: cannot read the checkpoint: {e}") from None
+    if data.get("version") != VERSION:
+        raise BakebotError(f"{path}: checkpoint version {data.get('version')!r}; expected {VERSION}")
+    return dict(data)

@@ -1,0 +1,286 @@
+"""The executor (paper 4.4): run a baking plan on a robot, primitive by primitive.
+
+For each baking primitive the executor (1) reads the Boolean predicates from the robot,
+(2) plans the motion primitives that reach the primitive's goal, (3) parametrizes them
+(grasp positions, oven temperature, minutes), and (4) runs them one by one. When a motion
+primitive fails it looks at the world again and replans, within the tries of its
+:class:`~bakebot.execute.policy.Policy`; a user-interaction state, and under the ``full``
+policy a step the robot could not finish, goes to the human :class:`Partner`. After every
+baking primitive it writes a checkpoint, so an interrupted run can be resumed and ends
+as the uninterrupted one would.
+
+Observers receive every :class:`~bakebot.execute.events.Event`; the executor prints
+nothing. An exception raised by an observer, a ``KeyboardInterrupt`` or a signal turned
+into one stops the run; the run folder then holds the last checkpoint.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from bakebot.errors import BakebotError, PlanError
+from bakebot.execute import checkpoint as ckpt
+from bakebot.execute import planning as P
+from bakebot.execute.events import Event, Observer
+from bakebot.execute.policy import Policy
+from bakebot.execute.report import DONE, HUMAN, STOPPED, RunReport, StepRecord
+from bakebot.robot.interface import Atom, Robot, Status
+from bakebot.robot.layout import MIXING_BOWL, Placement, free_positions
+
+#: minutes the partner takes for a step (the simulated kitchen's assumption)
+HUMAN_MINUTES = 5.0
+
+
+class Executor:
+    """Runs ``plan`` on ``robot``. Construct, then :meth:`run`; or :meth:`resume` from a run folder."""
+
+    def __init__(
+        self,
+        plan: Any,
+        robot: Robot,
+        planner: Any,
+        partner: Any,
+        policy: Policy,
+        observers: Iterable[Observer] = (),
+        run_dir: str | Path | None = None,
+        seed: int = 0,
+        options: Mapping[str, Any] | None = None,
+    ) -> None:
+        self.plan = plan
+        self.robot = robot
+        self.planner = planner
+        self.partner = partner
+        self.policy = policy
+        self.observers = list(observers)
+        self.run_dir = Path(run_dir) if run_dir is not None else None
+        self.seed = seed
+        self.options = dict(options or {})
+        self.position = 0
+        self.log: list[Event] = []
+        self.records: list[StepRecord] = []
+        self.faults: list[dict[str, Any]] = []
+        self.human_requests: list[dict[str, Any]] = []
+        self.outcome = ""
+        self.reason = ""
+
+    # --- the run -----------------------------------------------------------------------
+    def run(self) -> RunReport:
+        """Run from the current position to the end of the plan, or until the run stops."""
+        steps = P.steps_of(self.plan)
+        if self.position == 0 and not self.log:
+            self._emit("run-start", None, {"steps": len(steps), "policy": self.policy.name, "seed": self.seed})
+        while self.position < len(steps) and not self.outcome:
+            step = steps[self.position]
+            record = self._run_step(step)
+            self.records.append(record)
+            self.position += 1
+            if record.outcome == STOPPED:
+                self.outcome, self.reason = STOPPED, record.reason
+            self._checkpoint()
+        if not self.outcome:
+            self.outcome = DONE
+            self.reason = "the dish is done"
+        report = self.report()
+        self._emit("run-end", None, {"outcome": self.outcome, "reason": self.reason})
+        return report
+
+    def report(self) -> RunReport:
+        snapshot = getattr(self.robot, "snapshot", None)
+        world = snapshot() if snapshot is not None else {}
+        return RunReport(
+            title=P.title_of(self.plan),
+            seed=self.seed,
+            options=self.options,
+            plan=[P.describe(s) for s in P.steps_of(self.plan)],
+            steps=list(self.records),
+            outcome=self.outcome or STOPPED,
+            reason=self.reason,
+            minutes=round(self.robot.clock(), 3),
+            faults=list(self.faults),
+            human_requests=list(self.human_requests),
+            final_world=_world_of(world),
+        )
+
+    # --- one baking primitive ------------------------------------------------------------
+    def _run_step(self, step: Any) -> StepRecord:
+        index = P.index_of(step, self.position)
+        self.robot.begin()
+        record = StepRecord(index, P.kind_of(step), P.action_text(step), P.sentence_of(step), self.robot.clock())
+        self._emit("step-start", index, P.describe(step))
+        goal = P.goal_of(step)
+        if P.is_user_interaction(step):
+            self._hand_over(step, record, goal, "the robot has no baking primitive for this step")
+        else:
+            self._robot_step(step, record, goal)
+        record.end = self.robot.clock()
+        self._emit("step-end", index, {"outcome": record.outcome, "tries": record.tries, "reason": record.reason})
+        return record
+
+    def _robot_step(self, step: Any, record: StepRecord, goal: frozenset[Atom]) -> None:
+        excluded: set[Atom] = set()
+        failed_rim: set[str] = set()
+        serious = ""
+        last = ""
+        while record.tries < self.policy.max_tries:
+            record.tries += 1
+            objects = self.robot.perceive() if P.at_table(self.robot.predicates()) else ()
+            state = self.robot.predicates() - excluded
+            if goal <= state:
+                record.outcome = DONE
+                return
+            try:
+                motions = P.solve(self.planner, state, goal, self.plan)
+            except PlanError as e:
+                last = f"no motion plan: {e}"
+                self._failure(record, {"status": "plan", "reason": last})
+                if excluded:
+                    excluded.clear()  # every grasp position was ruled out: try them again
+                continue
+            if record.tries > 1:
+                record.replans += 1
+            self._emit("plan", record.index, {"try": record.tries, "motions": [P.motion_text(m) for m in motions]})
+            failed = False
+            for motion in motions:
+                operator, args = P.motion_parts(motion)
+                params = self._parameters(step, operator, args, objects, failed_rim)
+                out = self.robot.execute(operator, args, params)
+                record.motions += 1
+                self._emit(
+                    "motion",
+                    record.index,
+                    {"operator": operator, "args": list(args), "params": dict(params), "status": out.status.value,
+                     "minutes": out.minutes, "reason": out.reason, "cause": out.cause},
+                )
+                if out.ok:
+                    continue
+                entry = {"status": out.status.value, "operator": operator, "args": list(args), "reason": out.reason,
+                         "cause": out.cause, "clock": self.robot.clock(), "step": record.index}
+                self._failure(record, entry)
+                if out.cause and out.cause not in ("precondition", "unknown-operator"):
+                    self.faults.append({**entry, "severity": "serious" if out.status is Status.FAULT else "minor"})
+                if out.status is Status.FAULT:
+                    serious = out.reason
+                else:
+                    last = out.reason
+                    if self.policy.other_grasps:
+                        self._rule_out(operator, args, params, excluded, failed_rim)
+                failed = True
+                break
+            if serious:
+                break
+            if not failed:
+                if goal <= self.robot.predicates():
+                    record.outcome = DONE
+                    return
+                last = "the motion primitives ran but the goal does not hold"
+                self._failure(record, {"status": "goal", "reason": last, "clock": self.robot.clock()})
+            if failed:
+                self._emit("replan", record.index, {"after": last, "try": record.tries})
+        why = f"serious fault: {serious}" if serious else f"gave up after {record.tries} tries: {last}"
+        if self.policy.ask_human:
+            self._hand_over(step, record, goal, why)
+        else:
+            record.outcome, record.reason = STOPPED, why
+
+    def _parameters(
+        self, step: Any, operator: str, args: tuple[str, ...], objects: Sequence[Any], failed_rim: set[str]
+    ) -> dict[str, Any]:
+        params: dict[str, Any] = {}
+        number = P.number_of(step)
+        if operator == "set-oven" and number is not None:
+            params["temperature"] = number
+        if operator in ("bake-pan", "wait") and number is not None:
+            params["minutes"] = number
+        if operator == "grasp-rim":
+            seen = tuple(Placement(o.name, "", o.x, o.y, o.radius) for o in objects)
+            mixer = next((p for p in seen if p.name == MIXING_BOWL), None)
+            free = free_positions(mixer, seen) if mixer is not None else ("6",)
+            choice = [p for p in free if p not in failed_rim] or list(free) or ["6"]
+            params["grasp"] = choice[0]
+        return params
+
+    @staticmethod
+    def _rule_out(
+        operator: str, args: tuple[str, ...], params: Mapping[str, Any], excluded: set[Atom], failed_rim: set[str]
+    ) -> None:
+        if operator == "grasp-bowl" and len(args) >= 3:
+            excluded.add(("reachable", args[1], args[2]))
+        elif operator == "grasp-rim" and "grasp" in params:
+            failed_rim.add(str(params["grasp"]))
+
+    def _hand_over(self, step: Any, record: StepRecord, goal: frozenset[Atom], why: str) -> None:
+        request = {"step": record.index, "action": record.action, "sentence": record.sentence, "why": why,
+                   "clock": self.robot.clock()}
+        answer = P.ask(self.partner, step, why)
+        request["answer"] = answer
+        self.human_requests.append(request)
+        self._emit("human", record.index, {"why": why, "answer": answer})
+        if answer == "done":
+            self.robot.assisted(goal, HUMAN_MINUTES)
+            record.outcome = HUMAN
+            record.reason = why
+        else:
+            record.outcome = STOPPED
+            record.reason = f"the partner declined ({answer}) the step the robot cannot do: {why}"
+
+    def _failure(self, record: StepRecord, entry: dict[str, Any]) -> None:
+        entry.setdefault("clock", self.robot.clock())
+        record.failures.append(entry)
+
+    # --- events and checkpoints ---------------------------------------------------------
+    def _emit(self, kind: str, step: int | None, data: dict[str, Any]) -> None:
+        event = Event(kind, step, round(self.robot.clock(), 3), data)
+        self.log.append(event)
+        for observer in self.observers:
+            observer.notify(event)
+
+    def _checkpoint(self) -> None:
+        if self.run_dir is None:
+            return
+        snapshot = getattr(self.robot, "snapshot", None)
+        if snapshot is None:
+            raise BakebotError("checkpoints need a robot that can take a snapshot of its state")
+        event = Event("checkpoint", None, round(self.robot.clock(), 3), {"position": self.position})
+        self.log.append(event)
+        ckpt.save(
+            self.run_dir,
+            {
+                "position": self.position,
+                "outcome": self.outcome,
+                "reason": self.reason,
+                "robot": snapshot(),
+                "log": [e.to_json() for e in self.log],
+                "records": [r.to_json() for r in self.records],
+                "faults": self.faults,
+                "human_requests": self.human_requests,
+                "options": self.options,
+                "seed": self.seed,
+            },
+        )
+        for observer in self.observers:
+            observer.notify(event)
+
+    def restore(self, data: Mapping[str, Any]) -> Executor:
+        """Put the executor (and its robot) back into the state of a checkpoint."""
+        restore = getattr(self.robot, "restore", None)
+        if restore is None:
+            raise BakebotError("resuming needs a robot whose state can be restored")
+        restore(data["robot"])
+        self.position = int(data["position"])
+        self.outcome = str(data.get("outcome", ""))
+        self.reason = str(data.get("reason", ""))
+        self.log = [Event.from_json(e) for e in data["log"]]
+        self.records = [StepRecord.from_json(r) for r in data["records"]]
+        self.faults = list(data["faults"])
+        self.human_requests = list(data["human_requests"])
+        return self
+
+
+def _world_of(snapshot: Mapping[str, Any]) -> dict[str, Any]:
+    """The world inside a robot's snapshot (a fault injector's snapshot wraps the robot's)."""
+    if "world" in snapshot:
+        return dict(snapshot["world"])
+    inner = snapshot.get("robot")
+    return _world_of(inner) if isinstance(inner, Mapping) else {}
