@@ -26,7 +26,7 @@ def _register() -> None:
     from bakebot.cli import corpus as _corpus
     from bakebot.cli import demo as _demo
 
-    for module in (_corpus, _demo):
+    for module in (_corpus, _demo, __import__("bakebot.cli.read", fromlist=["register"])):
         module.register(app)
 
 
