@@ -1,0 +1,278 @@
+"""Feature functions of the log-linear model (paper 4.2 and beyond).
+
+The score of an action sequence for a sentence is a sum over its steps plus a score for
+stopping, so beam search can rank partial sequences:
+
+    score(a_1..a_K) = sum_t w . f(sentence, s_{t-1}, a_t, context_t) + w . g(sentence, s_K, context_K)
+
+``paper`` features are the paper's: bag-of-words crossed with the presence of each action
+kind and of each action with its argument in the sequence. ``full`` adds what the paper's
+errors call for: how and where the sentence names each ingredient (in full, by its head
+noun, by another word of its line, shadowed by a longer name), group phrases ("the dry
+ingredients", "the remaining ingredients", "nuts", "the extracts") crossed with the
+ingredient's class, text order, the words around each candidate number, the kitchen
+state, action transitions, and what a sequence leaves unpoured when it stops.
+
+Each step's features depend only on the sentence and a small hashable *key*, so scores
+are cached per sentence and the search costs dictionary look-ups.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable
+from dataclasses import dataclass, field
+
+from bakebot.kitchen import Action, Kind, KitchenState
+from bakebot.language.lexicon import CATEGORIES, CUES, LINE_WORDS, MIX_WORDS, STOPWORDS
+from bakebot.language.mentions import NONE, IngredientWords, Mention, find_mentions
+from bakebot.language.numbers import NumberMention, temperatures, times
+from bakebot.language.text import tokenize
+
+FEATURE_SETS = ("paper", "full")
+
+
+@dataclass(frozen=True, slots=True)
+class SeqContext:
+    """What the features need of the sequence so far within one sentence."""
+
+    prev: str = "^"
+    seen: frozenset[str] = frozenset()  # kinds, and actions with arguments, already in the sequence
+    pours_since_mix: int = 0
+    n_mix: int = 0
+    anchor: int = -1  # text position of the last anchored action
+    list_index: int = -1  # list position of the last unmentioned pour
+    numbers_used: frozenset[int] = frozenset()
+    length: int = 0
+
+    def after(self, action: Action, anchor: int | None, list_index: int | None, number: int | None) -> SeqContext:
+        kind = action.kind
+        return SeqContext(
+            prev=kind.value,
+            seen=self.seen | {kind.value, str(action)},
+            pours_since_mix=0 if kind is Kind.MIX else self.pours_since_mix + (kind is Kind.POUR),
+            n_mix=self.n_mix + (kind is Kind.MIX),
+            anchor=self.anchor if anchor is None else anchor,
+            list_index=self.list_index if list_index is None else list_index,
+            numbers_used=self.numbers_used | ({number} if number is not None else set()),
+            length=self.length + 1,
+        )
+
+
+def _bucket(n: int, top: int) -> str:
+    return str(n) if n < top else f"{top}+"
+
+
+@dataclass
+class SentenceFeatures:
+    """A sentence analysed once against a recipe's ingredients; features for its steps."""
+
+    text: str
+    ingredients: list[IngredientWords]
+    feature_set: str = "full"
+    bow: tuple[str, ...] = field(init=False)
+    mentions: dict[str, Mention] = field(init=False)
+    temps: list[NumberMention] = field(init=False)
+    times: list[NumberMention] = field(init=False)
+    cues: tuple[str, ...] = field(init=False)
+    list_pos: dict[str, int] = field(init=False)
+    words: dict[str, IngredientWords] = field(init=False)
+    _num_ctx: dict[int, tuple[str, ...]] = field(init=False)
+    _cache: dict[Hashable, tuple[str, ...]] = field(init=False)
+
+    def __post_init__(self) -> None:
+        if self.feature_set not in FEATURE_SETS:
+            raise ValueError(f"feature_set must be one of {FEATURE_SETS}, got {self.feature_set!r}")
+        tokens = tokenize(self.text)
+        stems = [t.stem for t in tokens]
+        self.bow = tuple(sorted({s for s in stems if not s[0].isdigit()}))
+        self.mentions = find_mentions(tokens, self.ingredients)
+        self.temps = temperatures(self.text)
+        self.times = times(self.text)
+        present = set(stems)
+        self.cues = tuple(c for c, (need, _) in CUES.items() if present & need)
+        self.list_pos = {w.id: n for n, w in enumerate(self.ingredients)}
+        self.words = {w.id: w for w in self.ingredients}
+        self.n_mixwords = sum(s in MIX_WORDS for s in stems)
+        self._num_ctx = {}
+        for m in (*self.temps, *self.times):
+            before = [s for s in stems[max(0, m.word_index - 5) : m.word_index] if s not in STOPWORDS and s.isalpha()]
+            self._num_ctx[m.word_index] = tuple(before[-3:])
+        self._cache = {}
+
+    @property
+    def paper(self) -> bool:
+        return self.feature_set == "paper"
+
+    def temperature_values(self) -> list[int]:
+        return [m.value for m in self.temps]
+
+    def minute_values(self) -> list[int]:
+        return [m.value for m in self.times]
+
+    # -- the anchor of an action: where in the text it comes from ----------------------
+
+    def _number(self, action: Action) -> NumberMention | None:
+        if action.arg is None or action.kind not in (Kind.PREHEAT, Kind.BAKE, Kind.WAIT):
+            return None
+        pool = self.temps if action.kind is Kind.PREHEAT else self.times
+        return next((m for m in pool if m.value == action.arg), None)
+
+    def anchors(self, action: Action) -> tuple[int | None, int | None, int | None]:
+        """(text anchor, list index of an unmentioned pour, number position)."""
+        if action.kind is Kind.POUR:
+            m = self.mentions.get(str(action.arg))
+            if m is not None and m.kind != NONE:
+                return m.position, None, None
+            return None, self.list_pos.get(str(action.arg)), None
+        num = self._number(action)
+        if num is not None:
+            return num.word_index, None, num.word_index
+        return None, None, None
+
+    # -- steps ----------------------------------------------------------------------------
+
+    def step_key(self, state: KitchenState, action: Action, ctx: SeqContext) -> Hashable:
+        kind = action.kind
+        first = kind.value not in ctx.seen
+        if self.paper:
+            return (action, first, str(action) not in ctx.seen)
+        anchor, list_index, number = self.anchors(action)
+        order = "na"
+        if anchor is not None and ctx.anchor >= 0:
+            order = "inc" if anchor >= ctx.anchor else "dec"
+        elif list_index is not None and ctx.list_index >= 0:
+            order = "linc" if list_index > ctx.list_index else "ldec"
+        extra: tuple[Hashable, ...] = ()
+        if kind is Kind.POUR:
+            iid = str(action.arg)
+            w = self.words.get(iid)
+            twin = w is not None and any(
+                self.words[u].id_stems == w.id_stems for u in state.used if u in self.words
+            )
+            extra = (twin,)
+        elif kind is Kind.PREHEAT:
+            extra = (state.preheated, state.preheated and state.oven_temp == action.arg)
+        elif kind is Kind.BAKE:
+            extra = (state.preheated, bool(state.bowl), state.baked)
+        elif kind in (Kind.MIX, Kind.SCRAPE):
+            extra = (state.mixed, bool(state.pan), min(ctx.pours_since_mix, 3), min(ctx.n_mix, 2))
+        elif kind is Kind.GREASE:
+            extra = (state.greased,)
+        used = number in ctx.numbers_used if number is not None else None
+        return (action, first, ctx.prev, order, used, min(ctx.length, 3), extra)
+
+    def step_features(self, key: Hashable) -> tuple[str, ...]:
+        cached = self._cache.get(key)
+        if cached is None:
+            cached = self._paper_step(key) if self.paper else self._full_step(key)
+            self._cache[key] = cached
+        return cached
+
+    def _paper_step(self, key: Hashable) -> tuple[str, ...]:
+        action, first_kind, first_action = key  # type: ignore[misc]
+        out: list[str] = []
+        if first_kind:
+            out += [f"{action.kind.value}|w={w}" for w in self.bow]
+        if first_action and action.arg is not None:
+            out += [f"{action}|w={w}" for w in self.bow]
+        return tuple(out)
+
+    def _full_step(self, key: Hashable) -> tuple[str, ...]:
+        action, first, prev, order, used, length, extra = key  # type: ignore[misc]
+        k = action.kind.value
+        out = [f"{k}|bias", f"{k}|prev={prev}", f"{k}|first={first}", f"{k}|len={length}"]
+        if first:
+            out += [f"{k}|w={w}" for w in self.bow]
+        if order != "na":
+            out.append(f"{k}|ord={order}")
+            out.append(f"{k}|ord={order}|prev={prev}")
+        if action.kind is Kind.POUR:
+            out += self._pour(str(action.arg), prev, order, extra[0])
+        elif action.kind in (Kind.PREHEAT, Kind.BAKE, Kind.WAIT):
+            out += self._numbered(action, used, extra)
+        elif action.kind in (Kind.MIX, Kind.SCRAPE):
+            mixed, pan, since, nmix = extra
+            mw = _bucket(self.n_mixwords, 3)
+            out += [f"{k}|mixed={mixed}", f"{k}|pan={pan}", f"{k}|since={since}", f"{k}|nmix={nmix}|mw={mw}",
+                    f"{k}|since={since}|mw={mw}"]
+        elif action.kind is Kind.GREASE:
+            out.append(f"grease|greased={extra[0]}")
+        elif action.kind is Kind.HUMAN:
+            out += [f"human|prev={prev}|w={w}" for w in self.bow] if prev in ("^", "pour") else []
+        return tuple(out)
+
+    def _pour(self, iid: str, prev: str, order: str, twin: bool) -> list[str]:
+        m = self.mentions.get(iid, Mention(NONE, None, "", False, False))
+        w = self.words.get(iid)
+        mk = m.kind
+        out = [
+            f"pour|m={mk}",
+            f"pour|m={mk}|sh={m.shadowed}",
+            f"pour|m={mk}|pre={m.pre}",
+            f"pour|m={mk}|prev={prev}",
+            f"pour|m={mk}|ord={order}",
+            f"pour|m={mk}|exc={m.after_except}",
+            f"pour|m={mk}|twin={twin}",
+            f"pour|m={mk}|mw={min(self.n_mixwords, 2)}",
+        ]
+        cats = w.categories if w else frozenset()
+        for c in self.cues:
+            target = CUES[c][1]
+            inside = "na" if target is None else str(target in cats)
+            out.append(f"pour|cue={c}|in={inside}|m={mk}")
+        if w is not None:
+            out += [f"pour|line={lw}|m={mk}" for lw in sorted(w.line_words & LINE_WORDS)]
+            if mk == NONE:
+                out += [f"pour|none|cat={c}|w={b}" for c in sorted(cats) for b in self.bow if b in _CUE_WORDS]
+            out.append(f"pour|head={w.head}|m={mk}")
+        return out
+
+    def _numbered(self, action: Action, used: bool | None, extra: tuple[Hashable, ...]) -> list[str]:
+        k = action.kind.value
+        num = self._number(action)
+        pool = self.temps if action.kind is Kind.PREHEAT else self.times
+        out: list[str] = []
+        if num is None:
+            out.append(f"{k}|nonum|has={_bucket(len(pool), 2)}")
+        else:
+            out.append(f"{k}|unit={num.unit}")
+            out.append(f"{k}|nth={pool.index(num)}|of={_bucket(len(pool), 3)}")
+            out.append(f"{k}|used={used}")
+            out += [f"{k}|nctx={c}" for c in self._num_ctx.get(num.word_index, ())]
+        if action.kind is Kind.PREHEAT:
+            preheated, same = extra
+            out += [f"preheat|heated={preheated}", f"preheat|same={same}"]
+        elif action.kind is Kind.BAKE:
+            preheated, bowl, baked = extra
+            out += [f"bake|heated={preheated}", f"bake|bowl={bowl}", f"bake|baked={baked}"]
+        return out
+
+    # -- stopping -------------------------------------------------------------------------
+
+    def stop_features(self, state: KitchenState, ctx: SeqContext) -> tuple[str, ...]:
+        if self.paper:
+            return ()
+        out = [f"stop|prev={ctx.prev}", f"stop|len={_bucket(ctx.length, 6)}"]
+        if ctx.length == 0:
+            out += [f"empty|w={w}" for w in self.bow]
+        for iid in state.unused:
+            m = self.mentions.get(iid)
+            if m is None or m.kind == NONE:
+                continue
+            out += [f"stop|left|m={m.kind}|sh={m.shadowed}|exc={m.after_except}", f"stop|left|m={m.kind}|pre={m.pre}"]
+        unused_cats = {c for iid in state.unused if iid in self.words for c in self.words[iid].categories}
+        for c in self.cues:
+            target = CUES[c][1]
+            if (target is None and state.unused) or (target is not None and target in unused_cats):
+                out.append(f"stop|leftcue={c}")
+        if self.times and not any(m.word_index in ctx.numbers_used for m in self.times):
+            out.append("stop|time_unused")
+        if self.temps and not any(m.word_index in ctx.numbers_used for m in self.temps):
+            out.append(f"stop|temp_unused|heated={state.preheated}")
+        out.append(f"stop|bowl={bool(state.bowl)}|mixed={state.mixed}|mw={min(self.n_mixwords, 2)}")
+        return tuple(out)
+
+
+_CUE_WORDS = frozenset(w for need, _ in CUES.values() for w in need)
+
+__all__ = ["CATEGORIES", "FEATURE_SETS", "SentenceFeatures", "SeqContext"]

@@ -1,0 +1,114 @@
+"""Where a sentence names each ingredient, and how strongly.
+
+A mention is found by the ingredient's id words (``brown-sugar``: "brown sugar" in full,
+"sugar" as its head) and, more weakly, by the other words of its line ("pecans" in
+"1 cup chopped pecans" whose id is ``nuts``). Where two ingredients claim one word,
+the stronger match owns it and the other is *shadowed* ("brown sugar" shadows ``sugar``).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from bakebot.language.lexicon import CATEGORIES, STOPWORDS, categories_of
+from bakebot.language.text import Token, stem, tokenize
+
+FULL, HEAD, MODIFIER, LINE, NONE = "full", "head", "mod", "line", "none"
+_STRENGTH = {FULL: 4, HEAD: 3, MODIFIER: 2, LINE: 1, NONE: 0}
+
+_UNITS = frozenset(
+    stem(w)
+    for w in (
+        "cup cups c tablespoon tablespoons tbsp tbs teaspoon teaspoons tsp oz ounce ounces lb lbs pound pounds g "
+        "gram grams kg ml l liter pinch dash can cans package packages pkg stick sticks large small medium whole "
+        "fresh chopped melted softened room temperature finely divided plus about cold warm packed sifted"
+    ).split()
+)
+
+
+@dataclass(frozen=True, slots=True)
+class IngredientWords:
+    """The words an ingredient is known by."""
+
+    id: str
+    id_stems: tuple[str, ...]
+    line_stems: frozenset[str]
+    categories: frozenset[str]
+    line_words: frozenset[str]
+
+    @property
+    def head(self) -> str:
+        return self.id_stems[-1] if self.id_stems else ""
+
+
+def ingredient_words(iid: str, line: str) -> IngredientWords:
+    parts = [p for p in iid.split("-") if p and not p.isdigit()]
+    id_stems = tuple(stem(p) for p in parts)
+    toks = {t.stem for t in tokenize(re.sub(r"\([^)]*\)", " ", line))}
+    line_stems = frozenset(s for s in toks if s.isalpha() and s not in _UNITS and s not in STOPWORDS) - set(id_stems)
+    all_stems = frozenset(id_stems) | line_stems
+    line_words = frozenset(t.stem for t in tokenize(line))
+    return IngredientWords(iid, id_stems, line_stems, categories_of(all_stems), line_words)
+
+
+@dataclass(frozen=True, slots=True)
+class Mention:
+    kind: str  # full, head, mod, line, none
+    position: int | None
+    pre: str  # the word before the mention
+    shadowed: bool
+    after_except: bool
+
+
+def _matches(words: IngredientWords, stems: list[str]) -> list[tuple[int, int, int]]:
+    """(position, length, strength) of each match of the ingredient in the sentence."""
+    out: list[tuple[int, int, int]] = []
+    ids = words.id_stems
+    n = len(ids)
+    if n:
+        for i in range(len(stems) - n + 1):
+            if tuple(stems[i : i + n]) == ids:
+                out.append((i, n, _STRENGTH[FULL]))
+    for i, s in enumerate(stems):
+        if n > 1 and s == words.head:
+            out.append((i, 1, _STRENGTH[HEAD]))
+        elif n > 1 and s in ids[:-1]:
+            out.append((i, 1, _STRENGTH[MODIFIER]))
+        elif s in words.line_stems and len(s) > 2:
+            out.append((i, 1, _STRENGTH[LINE]))
+    return out
+
+
+def find_mentions(tokens: tuple[Token, ...], ingredients: list[IngredientWords]) -> dict[str, Mention]:
+    stems = [t.stem for t in tokens]
+    owner: dict[int, int] = {}  # token position -> strongest strength claiming it
+    found: dict[str, list[tuple[int, int, int]]] = {}
+    for w in ingredients:
+        ms = _matches(w, stems)
+        found[w.id] = ms
+        for pos, length, strength in ms:
+            for p in range(pos, pos + length):
+                owner[p] = max(owner.get(p, 0), strength + (length - 1) * 0.1)  # type: ignore[call-overload]
+    except_at = next((i for i, s in enumerate(stems) if s in ("except", "but", "reserv")), None)
+    out: dict[str, Mention] = {}
+    for w in ingredients:
+        ms = found[w.id]
+        if not ms:
+            out[w.id] = Mention(NONE, None, "", False, False)
+            continue
+        best = max(ms, key=lambda m: (m[2], -m[0]))
+        free = [m for m in ms if all(owner.get(p, 0) <= m[2] + (m[1] - 1) * 0.1 for p in range(m[0], m[0] + m[1]))]
+        shadowed = not free
+        pick = min(free, key=lambda m: (-m[2], m[0])) if free else best
+        kind = {v: k for k, v in _STRENGTH.items()}[pick[2]]
+        pos = pick[0]
+        pre = stems[pos - 1] if pos > 0 else "^"
+        if pre in STOPWORDS and pos > 1:
+            pre = stems[pos - 2]
+        out[w.id] = Mention(kind, pos, pre, shadowed, except_at is not None and pos > except_at)
+    return out
+
+
+__all__ = ["CATEGORIES", "FULL", "HEAD", "LINE", "MODIFIER", "NONE", "IngredientWords", "Mention", "find_mentions",
+           "ingredient_words"]

@@ -1,0 +1,359 @@
+"""The grounding model: a log-linear reward over (sentence, start state, action sequence).
+
+:class:`Grounder` follows the estimator contract: the constructor stores the
+hyperparameters, :meth:`Grounder.fit` learns ``weights_`` by maximising the conditional
+likelihood of the gold sequences against negatives found by beam search (paper 4.2:
+trajectories that end in a wrong final state; with ``full`` features every other
+sequence), with L2 regularisation, by L-BFGS (``scipy.optimize``). Training alternates
+search and optimisation for a few rounds, so the negatives are the sequences the current
+model would wrongly prefer. The result does not depend on anything but the data and the
+hyperparameters; ``random_state`` orders the data.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import tempfile
+from collections.abc import Iterable, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import scipy.optimize
+import scipy.sparse
+
+from bakebot import __version__
+from bakebot.corpus import CorpusRecipe
+from bakebot.errors import ModelError, PreconditionError
+from bakebot.kitchen import Action, ActionSpace, KitchenState, apply
+from bakebot.kitchen.state import SPACES, _transition
+from bakebot.language.features import FEATURE_SETS, SentenceFeatures, SeqContext
+from bakebot.language.mentions import IngredientWords, ingredient_words
+from bakebot.language.search import Candidate, RecipePath, ScoreCache, search_recipe, search_sentence
+
+MODEL_FORMAT = 1
+
+
+@dataclass(frozen=True)
+class Example:
+    """One labelled sentence with its start state."""
+
+    sf: SentenceFeatures
+    start: KitchenState
+    gold: tuple[Action, ...]
+    space: ActionSpace
+    final: KitchenState
+
+
+def sequence_features(sf: SentenceFeatures, start: KitchenState, acts: Sequence[Action], space: ActionSpace) -> list[str]:
+    """The features of a whole candidate sequence (the sum of its steps and its stop)."""
+    out: list[str] = []
+    state, ctx = start, SeqContext()
+    for a in acts:
+        out += sf.step_features(sf.step_key(state, a, ctx))
+        anchor, list_index, number = sf.anchors(a)
+        ctx = ctx.after(a, anchor, list_index, number)
+        state = _transition(state, a, space)
+    out += sf.stop_features(state, ctx)
+    return out
+
+
+def recipe_words(ingredients: Iterable[tuple[str, str]]) -> list[IngredientWords]:
+    return [ingredient_words(i, t) for i, t in ingredients]
+
+
+def lenient_states(recipe: CorpusRecipe) -> list[tuple[KitchenState, bool]]:
+    """The start state of each sentence following the gold, and whether its gold is reachable.
+
+    A defective label (the 2012 corpus pours an ingredient it does not list) makes its
+    sentence unreachable; the actions that can be applied still are, so the recipe goes on.
+    """
+    state = recipe.initial_state()
+    out = []
+    for i in range(len(recipe.sentences)):
+        ok = True
+        nxt = state
+        for a in recipe.gold(i):
+            try:
+                nxt = apply(nxt, a, recipe.space)
+            except PreconditionError:
+                ok = False
+        out.append((state, ok))
+        state = nxt
+    return out
+
+
+@dataclass
+class Grounder:
+    """Maps a recipe's sentences to kitchen action sequences.
+
+    ``max_depth`` caps the search depth; the depth for a sentence is at least ``depth``
+    and grows with the number of unused ingredients (a sentence may pour them all).
+    """
+
+    feature_set: str = "full"
+    beam_width: int = 10
+    depth: int = 7
+    max_depth: int = 16
+    recipe_beam: int = 5
+    l2: float = 1.0
+    rounds: int = 3
+    negatives: int = 30
+    random_state: int = 0
+    weights_: dict[str, float] = field(default_factory=dict, repr=False)
+    training_: dict[str, Any] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.feature_set not in FEATURE_SETS:
+            raise ModelError(f"feature_set must be one of {', '.join(FEATURE_SETS)}; got {self.feature_set!r}")
+        for name in ("beam_width", "depth", "max_depth", "recipe_beam", "rounds", "negatives"):
+            if getattr(self, name) < 1:
+                raise ModelError(f"{name} must be at least 1; got {getattr(self, name)}")
+        if self.l2 < 0:
+            raise ModelError(f"l2 must be >= 0; got {self.l2}")
+
+    # -- configuration ------------------------------------------------------------------
+
+    def config(self) -> dict[str, Any]:
+        return {k: getattr(self, k) for k in (
+            "feature_set", "beam_width", "depth", "max_depth", "recipe_beam", "l2", "rounds", "negatives",
+            "random_state")}
+
+    def depth_for(self, state: KitchenState) -> int:
+        if self.feature_set == "paper":
+            return self.depth
+        return max(self.depth, min(self.max_depth, len(state.unused) + 3))
+
+    def sentence_features(self, text: str, words: list[IngredientWords]) -> SentenceFeatures:
+        return SentenceFeatures(text, words, self.feature_set)
+
+    # -- training -------------------------------------------------------------------------
+
+    def examples(self, recipes: Iterable[CorpusRecipe]) -> list[Example]:
+        out = []
+        for r in recipes:
+            if not r.labelled:
+                continue
+            words = recipe_words((i.id, i.text) for i in r.ingredients)
+            for i, (start, ok) in enumerate(lenient_states(r)):
+                if not ok:
+                    continue
+                gold = r.gold(i)
+                final = start
+                for a in gold:
+                    final = _transition(final, a, r.space)
+                out.append(Example(self.sentence_features(r.sentences[i].text, words), start, gold, r.space, final))
+        return out
+
+    def fit(self, recipes: Sequence[CorpusRecipe]) -> Grounder:
+        examples = self.examples(recipes)
+        if not examples:
+            raise ModelError("no labelled sentences to train on")
+        rng = np.random.default_rng(self.random_state)
+        order = rng.permutation(len(examples))
+        examples = [examples[i] for i in order]
+        pools: list[dict[tuple[Action, ...], None]] = [dict.fromkeys([ex.gold]) for ex in examples]
+        for ex, pool in zip(examples, pools, strict=True):
+            for neg in _edits(ex):
+                pool.setdefault(neg)
+        index: dict[str, int] = {}
+        weights: dict[str, float] = {}
+        w = np.zeros(0)
+        history = []
+        for rnd in range(self.rounds + 1):
+            added = 0
+            for ex, pool in zip(examples, pools, strict=True):
+                cache = ScoreCache(ex.sf, weights)
+                for c in search_sentence(ex.sf, ex.start, ex.space, cache, self.beam_width, self.depth_for(ex.start))[
+                    : self.negatives
+                ]:
+                    if c.actions not in pool and self._negative(ex, c):
+                        pool[c.actions] = None
+                        added += 1
+            if rnd > 0 and added == 0:
+                break
+            X, groups, gold_rows = self._design(examples, pools, index)
+            w = np.concatenate([w, np.zeros(len(index) - len(w))])
+            w, loss = _optimise(X, groups, gold_rows, w, self.l2)
+            names = sorted(index, key=index.__getitem__)
+            weights = {n: float(v) for n, v in zip(names, w, strict=True) if v != 0.0}
+            history.append({"round": rnd, "new_negatives": added, "loss": round(loss, 4), "features": len(index)})
+        self.weights_ = weights
+        self.training_ = {"sentences": len(examples), "rounds": history}
+        return self
+
+    def _negative(self, ex: Example, c: Candidate) -> bool:
+        if self.feature_set == "paper":
+            return c.state != ex.final  # the paper's negatives: a wrong final state
+        return c.actions != ex.gold
+
+    def _design(
+        self,
+        examples: list[Example],
+        pools: list[dict[tuple[Action, ...], None]],
+        index: dict[str, int],
+    ) -> tuple[scipy.sparse.csr_matrix, np.ndarray, np.ndarray]:
+        rows: list[int] = []
+        cols: list[int] = []
+        vals: list[float] = []
+        groups = [0]
+        gold_rows = []
+        r = 0
+        for ex, pool in zip(examples, pools, strict=True):
+            gold_rows.append(r)  # the gold is each pool's first entry
+            for acts in pool:
+                counts: dict[int, float] = {}
+                for f in sequence_features(ex.sf, ex.start, acts, ex.space):
+                    j = index.setdefault(f, len(index))
+                    counts[j] = counts.get(j, 0.0) + 1.0
+                for j, v in counts.items():
+                    rows.append(r)
+                    cols.append(j)
+                    vals.append(v)
+                r += 1
+            groups.append(r)
+        X = scipy.sparse.csr_matrix((vals, (rows, cols)), shape=(r, len(index)))
+        return X, np.asarray(groups), np.asarray(gold_rows)
+
+    # -- prediction -----------------------------------------------------------------------
+
+    def _check_fitted(self) -> None:
+        if not self.weights_ and not self.training_:
+            raise ModelError("the model is not trained: call fit() or load a model file")
+
+    def predict_sentence(
+        self, text: str, ingredients: Sequence[tuple[str, str]], state: KitchenState, space: ActionSpace
+    ) -> list[Candidate]:
+        """Candidate action sequences for one sentence from ``state``, best first."""
+        self._check_fitted()
+        sf = self.sentence_features(text, recipe_words(ingredients))
+        return search_sentence(sf, state, space, ScoreCache(sf, self.weights_), self.beam_width, self.depth_for(state))
+
+    def predict(
+        self, sentences: Sequence[str], ingredients: Sequence[tuple[str, str]], space: ActionSpace
+    ) -> RecipePath:
+        """The best action sequence for a whole recipe, jointly over its sentences."""
+        self._check_fitted()
+        words = recipe_words(ingredients)
+        sfs = [self.sentence_features(t, words) for t in sentences]
+        start = KitchenState.initial(i for i, _ in ingredients)
+        return search_recipe(sfs, start, space, self.weights_, self.beam_width, self.depth_for, self.recipe_beam)
+
+    # -- files ----------------------------------------------------------------------------
+
+    def to_dict(self, data_hash: str | None = None) -> dict[str, Any]:
+        return {
+            "format": MODEL_FORMAT,
+            "bakebot_version": __version__,
+            "code_hash": code_hash(),
+            "data_hash": data_hash,
+            "config": self.config(),
+            "training": self.training_,
+            "weights": {k: round(v, 6) for k, v in sorted(self.weights_.items()) if abs(v) >= 1e-6},
+        }
+
+    def save(self, path: str | Path, data_hash: str | None = None) -> None:
+        write_atomic(Path(path), json.dumps(self.to_dict(data_hash), indent=0, sort_keys=True))
+
+    @classmethod
+    def load(cls, path: str | Path) -> Grounder:
+        p = Path(path)
+        try:
+            data = json.loads(p.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise ModelError(f"{p}: no such model file") from None
+        except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise ModelError(f"{p}: not a model file ({e})") from None
+        if not isinstance(data, dict) or data.get("format") != MODEL_FORMAT or "weights" not in data:
+            raise ModelError(f"{p}: not a BakeBot model file of format {MODEL_FORMAT}")
+        try:
+            model = cls(**data["config"])
+        except TypeError as e:
+            raise ModelError(f"{p}: bad config in model file: {e}") from None
+        model.weights_ = {str(k): float(v) for k, v in data["weights"].items()}
+        model.training_ = dict(data.get("training") or {}) or {"loaded": str(p)}
+        model.training_["data_hash"] = data.get("data_hash")
+        model.training_["code_hash"] = data.get("code_hash")
+        return model
+
+
+def _edits(ex: Example) -> list[tuple[Action, ...]]:
+    """Valid near misses of the gold: one action left out, or two neighbours swapped."""
+    g = ex.gold
+    cands = [g[:i] + g[i + 1 :] for i in range(len(g))]
+    cands += [g[:i] + (g[i + 1], g[i]) + g[i + 2 :] for i in range(len(g) - 1) if g[i] != g[i + 1]]
+    out = []
+    for c in cands:
+        try:
+            state = ex.start
+            for a in c:
+                state = apply(state, a, ex.space)
+        except PreconditionError:
+            continue
+        out.append(c)
+    return out
+
+
+def _optimise(
+    X: scipy.sparse.csr_matrix, groups: np.ndarray, gold_rows: np.ndarray, w0: np.ndarray, l2: float
+) -> tuple[np.ndarray, float]:
+    starts = groups[:-1]
+    sizes = np.diff(groups)
+    group_of = np.repeat(np.arange(len(sizes)), sizes)
+    XT = X.T.tocsr()
+
+    def objective(w: np.ndarray) -> tuple[float, np.ndarray]:
+        s = X @ w
+        m = np.maximum.reduceat(s, starts)
+        e = np.exp(s - m[group_of])
+        z = np.add.reduceat(e, starts)
+        logz = m + np.log(z)
+        loss = float(np.sum(logz - s[gold_rows]) + 0.5 * l2 * w @ w)
+        p = e / z[group_of]
+        p[gold_rows] -= 1.0
+        grad = XT @ p + l2 * w
+        return loss, grad
+
+    res = scipy.optimize.minimize(objective, w0, jac=True, method="L-BFGS-B", options={"maxiter": 300})
+    return res.x, float(res.fun)
+
+
+def code_hash() -> str:
+    """A hash of the language code: a model trained by other code is stale."""
+    h = hashlib.sha256()
+    here = Path(__file__).parent
+    for f in sorted(here.glob("*.py")):
+        h.update(f.name.encode())
+        h.update(f.read_bytes())
+    kitchen = here.parent / "kitchen"
+    for f in sorted(kitchen.glob("*.py")):
+        h.update(f.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def data_hash(recipes: Iterable[CorpusRecipe]) -> str:
+    h = hashlib.sha256()
+    for r in sorted(recipes, key=lambda r: r.id):
+        h.update(json.dumps([r.id, [i.id for i in r.ingredients], [i.text for i in r.ingredients],
+                             [(s.text, [str(a) for a in s.actions or ()]) for s in r.sentences]]).encode())
+    return h.hexdigest()[:16]
+
+
+def write_atomic(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+__all__ = ["SPACES", "Example", "Grounder", "code_hash", "data_hash", "lenient_states", "math", "write_atomic"]

@@ -1,0 +1,129 @@
+"""Beam search over the kitchen's state-action space (paper 4.2).
+
+:func:`search_sentence` runs forward from a sentence's start state over sequences of
+allowed actions, keeping the ``beam`` best partial sequences at each depth; every
+partial sequence may also stop, and the stopped ones are the candidates, scored with
+their stop features. :func:`search_recipe` runs a beam jointly over the sentences of a
+recipe, the state carrying from one sentence to the next, and maximises the sum of the
+sentences' log-probabilities (equation 1 of the paper).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Hashable
+from dataclasses import dataclass
+
+from bakebot.kitchen import Action, ActionSpace, KitchenState, actions
+from bakebot.kitchen.state import _transition
+from bakebot.language.features import SentenceFeatures, SeqContext
+
+Scorer = Callable[[tuple[str, ...]], float]
+
+
+@dataclass(frozen=True, slots=True)
+class Candidate:
+    actions: tuple[Action, ...]
+    score: float
+    state: KitchenState
+    p: float = 0.0
+
+
+class ScoreCache:
+    """Scores of step and stop features for one sentence under fixed weights."""
+
+    def __init__(self, sf: SentenceFeatures, weights: dict[str, float]) -> None:
+        self.sf = sf
+        self.weights = weights
+        self._steps: dict[Hashable, float] = {}
+
+    def _sum(self, feats: tuple[str, ...]) -> float:
+        w = self.weights
+        return sum(w.get(f, 0.0) for f in feats)
+
+    def step(self, state: KitchenState, action: Action, ctx: SeqContext) -> float:
+        key = self.sf.step_key(state, action, ctx)
+        s = self._steps.get(key)
+        if s is None:
+            s = self._sum(self.sf.step_features(key))
+            self._steps[key] = s
+        return s
+
+    def stop(self, state: KitchenState, ctx: SeqContext) -> float:
+        return self._sum(self.sf.stop_features(state, ctx))
+
+
+def search_sentence(
+    sf: SentenceFeatures,
+    start: KitchenState,
+    space: ActionSpace,
+    cache: ScoreCache,
+    beam: int = 10,
+    depth: int = 7,
+) -> list[Candidate]:
+    """Candidates for one sentence, best first, with probabilities normalised over them."""
+    temps = sf.temperature_values()
+    mins = sf.minute_values()
+    Item = tuple[float, tuple[Action, ...], KitchenState, SeqContext]
+    frontier: list[Item] = [(0.0, (), start, SeqContext())]
+    done: dict[tuple[Action, ...], Candidate] = {}
+    for d in range(depth + 1):
+        nxt: list[Item] = []
+        for score, acts, state, ctx in frontier:
+            total = score + cache.stop(state, ctx)
+            if acts not in done:
+                done[acts] = Candidate(acts, total, state)
+            if d == depth:
+                continue
+            for a in actions(state, space, temps, mins):
+                anchor, list_index, number = sf.anchors(a)
+                s = score + cache.step(state, a, ctx)
+                nxt.append((s, (*acts, a), _transition(state, a, space), ctx.after(a, anchor, list_index, number)))
+        if not nxt:
+            break
+        nxt.sort(key=lambda it: (-it[0], len(it[1]), tuple(str(a) for a in it[1])))
+        frontier = nxt[:beam]
+    cands = sorted(done.values(), key=lambda c: (-c.score, len(c.actions), tuple(str(a) for a in c.actions)))
+    top = max(c.score for c in cands)
+    z = sum(math.exp(c.score - top) for c in cands)
+    return [Candidate(c.actions, c.score, c.state, math.exp(c.score - top) / z) for c in cands]
+
+
+@dataclass(frozen=True, slots=True)
+class RecipePath:
+    """One hypothesis of the joint beam: actions per sentence, their probabilities, the state."""
+
+    steps: tuple[tuple[Action, ...], ...]
+    probs: tuple[float, ...]
+    logp: float
+    state: KitchenState
+
+
+def search_recipe(
+    sentences: list[SentenceFeatures],
+    start: KitchenState,
+    space: ActionSpace,
+    weights: dict[str, float],
+    beam: int = 10,
+    depth_for: Callable[[KitchenState], int] = lambda s: 7,
+    recipe_beam: int = 5,
+) -> RecipePath:
+    """The best joint sequence over a recipe's sentences."""
+    caches = [ScoreCache(sf, weights) for sf in sentences]
+    paths = [RecipePath((), (), 0.0, start)]
+    memo: dict[tuple[int, KitchenState], list[Candidate]] = {}
+    for i, sf in enumerate(sentences):
+        grown: dict[tuple[tuple[Action, ...], ...], RecipePath] = {}
+        for path in paths:
+            key = (i, path.state)
+            cands = memo.get(key)
+            if cands is None:
+                cands = search_sentence(sf, path.state, space, caches[i], beam, depth_for(path.state))
+                memo[key] = cands
+            for c in cands[:recipe_beam]:
+                steps = (*path.steps, c.actions)
+                lp = path.logp + math.log(max(c.p, 1e-300))
+                if steps not in grown or grown[steps].logp < lp:
+                    grown[steps] = RecipePath(steps, (*path.probs, c.p), lp, c.state)
+        paths = sorted(grown.values(), key=lambda p: (-p.logp, tuple(str(a) for s in p.steps for a in s)))[:recipe_beam]
+    return paths[0]

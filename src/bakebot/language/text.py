@@ -1,0 +1,38 @@
+"""Tokens of a sentence: lower-case words with their stems and positions."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+import snowballstemmer
+
+_WORD_RE = re.compile(r"[a-z]+(?:'[a-z]+)?|\d+(?:[./]\d+)?|[°%&]")
+_STEMMER = snowballstemmer.stemmer("english")
+
+
+@dataclass(frozen=True, slots=True)
+class Token:
+    word: str
+    stem: str
+    index: int
+
+
+@lru_cache(maxsize=65536)
+def stem(word: str) -> str:
+    return str(_STEMMER.stemWord(word))
+
+
+def normalise(text: str) -> str:
+    """Lower case, with typographic quotes, dashes and fractions made plain."""
+    t = text.lower()
+    for a, b in (("’", "'"), ("‘", "'"), ("–", "-"), ("—", "-"), ("½", " 1/2"), ("¼", " 1/4"), ("¾", " 3/4"),
+                 ("⅓", " 1/3"), ("⅔", " 2/3"), ("º", "°"), ("˚", "°")):
+        t = t.replace(a, b)
+    return t
+
+
+def tokenize(text: str) -> tuple[Token, ...]:
+    words = _WORD_RE.findall(normalise(text))
+    return tuple(Token(w, stem(w), i) for i, w in enumerate(words))
