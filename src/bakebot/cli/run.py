@@ -1,0 +1,240 @@
+"""``bakebot run`` and ``bakebot trials``: cook a recipe on the simulated robot, once or many times."""
+
+from __future__ import annotations
+
+import json
+import signal
+import sys
+import time
+from pathlib import Path
+from types import FrameType
+from typing import Annotated, Any
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+from rich.table import Table
+
+from bakebot.errors import BakebotError
+from bakebot.execute import checkpoint as ckpt
+from bakebot.execute import planning as P
+from bakebot.execute.events import Event, Observer
+from bakebot.execute.report import RunReport
+from bakebot.execute.session import RunOptions, baking_plan, prepare, read_options, resume
+from bakebot.execute.timeline import draw_timeline
+from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, trials
+from bakebot.robot.layout import grid_layout
+
+REPORT = "report.json"
+TIMELINE = "timeline.png"
+
+
+def register(app: typer.Typer) -> None:
+    app.command("run")(run_cmd)
+    app.command("trials")(trials_cmd)
+
+
+class LiveProgress(Observer):
+    """A rich progress bar: the baking primitive, the motion primitive, the simulated clock."""
+
+    def __init__(self, console: Console, total: int) -> None:
+        self.progress = Progress(
+            TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+            TextColumn("{task.fields[motion]}"), TextColumn("t={task.fields[clock]:.1f} min"),
+            console=console, transient=False,
+        )
+        self.task = self.progress.add_task("starting", total=total, motion="", clock=0.0)
+        self.step = ""
+
+    def __enter__(self) -> LiveProgress:
+        self.progress.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.progress.stop()
+
+    def notify(self, event: Event) -> None:
+        if event.kind == "step-start":
+            self.step = f"{event.step}. {event.data.get('action', '')}"
+            self.progress.update(self.task, description=self.step, motion="", clock=event.clock)
+        elif event.kind == "motion":
+            status = "" if event.data["status"] == "success" else f" [red]{event.data['status']}[/red]"
+            self.progress.update(self.task, motion=f"{event.data['operator']}{status}", clock=event.clock)
+        elif event.kind == "human":
+            self.progress.update(self.task, motion=f"[yellow]partner: {event.data['answer']}[/yellow]")
+        elif event.kind == "step-end":
+            self.progress.advance(self.task)
+            self.progress.update(self.task, clock=event.clock)
+
+
+class Pacer(Observer):
+    """Sleeps after every motion primitive, so a live run can be watched (and interrupted)."""
+
+    def __init__(self, seconds: float) -> None:
+        self.seconds = seconds
+
+    def notify(self, event: Event) -> None:
+        if event.kind == "motion":
+            time.sleep(self.seconds)
+
+
+def _partner(name: str) -> Any:
+    from bakebot.plan import ScriptedPartner, TerminalPartner
+
+    if name == "auto":
+        return ScriptedPartner()
+    if name == "terminal":
+        return TerminalPartner()
+    raise BakebotError(f"unknown partner {name!r}; expected terminal or auto")
+
+
+def _action_plan(recipe: str, gold: bool) -> Any:
+    from bakebot.pipeline import action_plan
+
+    if not Path(recipe).is_file():
+        raise BakebotError(f"no recipe file {recipe}; expected a recipe (.json, .txt or a saved page)")
+    return action_plan(recipe, gold=gold)
+
+
+def _show_kitchen(console: Console, action_plan: Any, plan: Any) -> None:
+    table = Table(title=f"{action_plan.title}: the kitchen", show_lines=False)
+    for col in ("item", "x (m)", "y (m)", "radius (m)", "holds"):
+        table.add_column(col)
+    lines = dict(action_plan.ingredients)
+    for item in grid_layout(action_plan.ingredient_ids):
+        table.add_row(item.name, f"{item.x:+.2f}", f"{item.y:.2f}", f"{item.radius:.3f}", lines.get(item.name, ""))
+    console.print(table)
+    steps = Table(title="the plan: baking primitives")
+    for col in ("#", "primitive", "sentence"):
+        steps.add_column(col)
+    for step in P.steps_of(plan):
+        d = P.describe(step)
+        steps.add_row(str(d["index"]), d["action"] + (" (partner)" if P.is_user_interaction(step) else ""),
+                      d["sentence"][:70])
+    console.print(steps)
+
+
+class _Terminated(KeyboardInterrupt):
+    pass
+
+
+def _on_sigterm(signum: int, frame: FrameType | None) -> None:
+    raise _Terminated()
+
+
+def run_cmd(
+    recipe: str = typer.Argument("", help="recipe file; leave out with --resume"),
+    profile: str = typer.Option("extended", help="baking primitives the robot has: paper or extended"),
+    faults: str = typer.Option("none", help="fault profile: none or paper (or a profile file)"),
+    recovery: str = typer.Option("full", help="recovery policy: paper or full"),
+    partner: str = typer.Option("terminal", help="the human partner: terminal or auto (confirms every request)"),
+    seed: int = typer.Option(0, help="seed of perception noise, durations and faults"),
+    out: Annotated[Path | None, typer.Option("--out", help="run folder (default runs/<recipe-id>-<seed>)")] = None,
+    resume_dir: Annotated[
+        Path | None, typer.Option("--resume", help="continue the interrupted run in this folder")
+    ] = None,
+    as_json: bool = typer.Option(False, "--json", help="print the report as JSON"),
+    gold: bool = typer.Option(False, "--gold", help="use the recipe's gold actions instead of the language model"),
+    pace: float = typer.Option(0.0, help="real seconds to pause after each motion primitive (for watching)"),
+) -> None:
+    """Cook RECIPE on the simulated robot; exit 0 when the dish is done, 1 when the run stopped."""
+    err = Console(stderr=True)
+    try:
+        if resume_dir is not None:
+            options = read_options(resume_dir)
+            run_dir = resume_dir
+            action_plan = _action_plan(options.recipe, options.gold)
+        else:
+            if not recipe:
+                raise BakebotError("expected a RECIPE file, or --resume RUN_DIR")
+            options = RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed,
+                                 recipe=str(Path(recipe).resolve()), gold=gold)
+            action_plan = _action_plan(recipe, gold)
+            run_dir = out if out is not None else Path("runs") / f"{Path(recipe).stem}-{seed}"
+            for stale in (ckpt.CHECKPOINT, REPORT, TIMELINE):
+                (run_dir / stale).unlink(missing_ok=True)
+        the_partner = _partner(partner)
+        plan = baking_plan(action_plan, options.profile)
+    except BakebotError as e:
+        err.print(f"bakebot: {e}", markup=False, highlight=False)
+        raise typer.Exit(2) from None
+    console = Console(stderr=as_json)
+    if not as_json:
+        _show_kitchen(console, action_plan, plan)
+    live = LiveProgress(Console(stderr=True), len(P.steps_of(plan)))
+    observers: list[Observer] = [live] + ([Pacer(pace)] if pace > 0 else [])
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        if resume_dir is not None:
+            executor = resume(action_plan, run_dir, the_partner, observers)
+        else:
+            executor = prepare(action_plan, options, the_partner, observers, run_dir, plan=plan)
+        with live:
+            report = executor.run()
+    except KeyboardInterrupt:
+        err.print(f"bakebot: interrupted; the run folder {run_dir} is resumable:\n"
+                  f"  bakebot run --resume {run_dir}", markup=False, highlight=False)
+        raise typer.Exit(130) from None
+    except BakebotError as e:
+        err.print(f"bakebot: {e}", markup=False, highlight=False)
+        raise typer.Exit(2) from None
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    _finish(report, run_dir, console, as_json)
+    raise typer.Exit(0 if report.finished else 1)
+
+
+def _finish(report: RunReport, run_dir: Path, console: Console, as_json: bool) -> None:
+    ckpt.write_json_atomic(run_dir / REPORT, report.to_json())
+    draw_timeline(report.steps, run_dir / TIMELINE, title=f"{report.title} (seed {report.seed})")
+    if as_json:
+        sys.stdout.write(json.dumps(report.to_json(), indent=1, sort_keys=True) + "\n")
+        return
+    human = sum(1 for s in report.steps if s.outcome == "human")
+    retries = sum(max(0, s.tries - 1) for s in report.steps)
+    console.print(
+        f"{report.title}: {report.outcome} after {report.minutes:.1f} simulated minutes - {report.reason}\n"
+        f"  {len(report.steps)} baking primitives, {retries} replans, {len(report.faults)} faults, "
+        f"{human} done by the partner\n  report: {run_dir / REPORT}  timeline: {run_dir / TIMELINE}",
+        markup=False, highlight=False,
+    )
+
+
+def trials_cmd(
+    recipe: str = typer.Argument(..., help="recipe file"),
+    n: int = typer.Option(PAPER_RUNS, "-n", help="number of runs"),
+    faults: str = typer.Option("paper", help="fault profile: none or paper"),
+    recovery: str = typer.Option("paper", help="recovery policy: paper or full"),
+    seed: int = typer.Option(0, help="run i is seeded with SEED + i"),
+    profile: str = typer.Option("extended", help="baking primitives the robot has: paper or extended"),
+    processes: int = typer.Option(2, help="parallel processes"),
+    as_json: bool = typer.Option(False, "--json", help="print the figures as JSON"),
+) -> None:
+    """Run RECIPE many times on the simulated robot and compare with the paper's 27 trials."""
+    try:
+        if n < 1:
+            raise BakebotError(f"-n must be at least 1; got {n}")
+        RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed)
+        summary = trials(_action_plan(recipe, gold=True), n, faults, recovery, seed, profile, processes)
+    except BakebotError as e:
+        Console(stderr=True).print(f"bakebot: {e}", markup=False, highlight=False)
+        raise typer.Exit(2) from None
+    if as_json:
+        sys.stdout.write(json.dumps(summary.to_json(), indent=1, sort_keys=True) + "\n")
+        return
+    c = Console()
+    c.print(f"{summary.runs} runs, faults={faults}, recovery={recovery}, seeds {seed}..{seed + n - 1}")
+    c.print(f"  finished: {summary.finished}/{summary.runs} ({summary.finished_share:.0%})   "
+            f"paper: {PAPER_FINISHED}/{PAPER_RUNS} ({PAPER_FINISHED / PAPER_RUNS:.0%})")
+    c.print(f"  run time of finished runs: {summary.mean_minutes:.1f} +- {summary.std_minutes:.1f} min   "
+            f"paper: {PAPER_MEAN_MINUTES:.0f} min")
+    c.print("  minutes per baking primitive: "
+            + ", ".join(f"{k} {v:.1f}" for k, v in summary.minutes_by_primitive.items())
+            + "   paper: pour 8, mix 27, scrape 16, oven 18")
+    c.print("  faults seen: " + (", ".join(f"{k} {v}" for k, v in summary.faults.items()) or "none"))
+    if summary.human_steps:
+        c.print(f"  steps done by the partner: {summary.human_steps}")
+    if summary.stop_reasons:
+        c.print("  runs stopped by: " + ", ".join(f"{k} ({v})" for k, v in summary.stop_reasons.items()))
+
+

@@ -1,0 +1,129 @@
+"""Repeated trials of one recipe on the simulated robot (paper 5.1).
+
+The paper ran Afghan Biscuits 27 times on the PR2: 16 runs finished, in 142 minutes on
+average. :func:`trials` runs a recipe ``n`` times (run ``i`` with seed ``seed + i``, in
+parallel processes), under a fault profile and a recovery policy, and sums the runs up
+in a :class:`TrialSummary`. Mean and spread of the run time are over the finished runs,
+as the paper's average is; the minutes per baking primitive are over every primitive
+that ended, whoever did it.
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+from collections import Counter, defaultdict
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass, field, replace
+from typing import Any
+
+from bakebot.execute.report import DONE, HUMAN, RunReport
+from bakebot.kitchen import ActionPlan
+
+PAPER_RUNS = 27
+PAPER_FINISHED = 16
+PAPER_MEAN_MINUTES = 142.0
+
+
+@dataclass(frozen=True, slots=True)
+class TrialSummary:
+    """The figures of ``runs`` trials."""
+
+    runs: int
+    finished: int
+    mean_minutes: float
+    std_minutes: float
+    minutes_by_primitive: dict[str, float]
+    faults: dict[str, int]
+    fault_profile: str
+    recovery: str
+    seed: int
+    human_steps: int = 0
+    stop_reasons: dict[str, int] = field(default_factory=dict)
+    paper: dict[str, float] = field(
+        default_factory=lambda: {"runs": PAPER_RUNS, "finished": PAPER_FINISHED, "mean_minutes": PAPER_MEAN_MINUTES}
+    )
+
+    @property
+    def finished_share(self) -> float:
+        return self.finished / self.runs if self.runs else 0.0
+
+    def to_json(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["finished_share"] = round(self.finished_share, 4)
+        return d
+
+
+def _one(job: tuple[ActionPlan, Any, Any]) -> RunReport:
+    from bakebot.execute.session import prepare
+    from bakebot.plan import ScriptedPartner
+
+    action_plan, options, plan = job
+    return prepare(action_plan, options, ScriptedPartner(), plan=plan).run()
+
+
+def run_trials(
+    action_plan: ActionPlan,
+    n: int = PAPER_RUNS,
+    faults: str = "paper",
+    recovery: str = "paper",
+    seed: int = 0,
+    profile: str = "extended",
+    processes: int | None = None,
+) -> list[RunReport]:
+    """The reports of ``n`` runs of ``action_plan``, run ``i`` seeded with ``seed + i``."""
+    from bakebot.execute.session import RunOptions, baking_plan
+
+    base = RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed)
+    plan = baking_plan(action_plan, profile)
+    jobs = [(action_plan, replace(base, seed=seed + i), plan) for i in range(n)]
+    workers = processes if processes is not None else min(2, os.cpu_count() or 1)
+    if workers <= 1 or n <= 1:
+        return [_one(j) for j in jobs]
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        return list(pool.map(_one, jobs))
+
+
+def summarise(reports: list[RunReport], faults: str, recovery: str, seed: int) -> TrialSummary:
+    done = [r for r in reports if r.outcome == DONE]
+    minutes = [r.minutes for r in done]
+    by_kind: dict[str, list[float]] = defaultdict(list)
+    seen: Counter[str] = Counter()
+    stops: Counter[str] = Counter()
+    human = 0
+    for r in reports:
+        for s in r.steps:
+            if s.outcome in (DONE, HUMAN):
+                by_kind[s.kind].append(s.end - s.start)
+            human += s.outcome == HUMAN
+        for f in r.faults:
+            seen[str(f.get("cause"))] += 1
+        if r.outcome != DONE:
+            stops[r.reason.split(":")[0]] += 1
+    return TrialSummary(
+        runs=len(reports),
+        finished=len(done),
+        mean_minutes=round(statistics.fmean(minutes), 1) if minutes else 0.0,
+        std_minutes=round(statistics.stdev(minutes), 1) if len(minutes) > 1 else 0.0,
+        minutes_by_primitive={k: round(statistics.fmean(v), 1) for k, v in sorted(by_kind.items())},
+        faults=dict(sorted(seen.items())),
+        fault_profile=faults,
+        recovery=recovery,
+        seed=seed,
+        human_steps=human,
+        stop_reasons=dict(sorted(stops.items())),
+    )
+
+
+def trials(
+    action_plan: ActionPlan,
+    n: int = PAPER_RUNS,
+    faults: str = "paper",
+    recovery: str = "paper",
+    seed: int = 0,
+    profile: str = "extended",
+    processes: int | None = None,
+) -> TrialSummary:
+    """Run ``action_plan`` ``n`` times and sum the runs up (the library call behind ``bakebot trials``)."""
+    reports = run_trials(action_plan, n, faults, recovery, seed, profile, processes)
+    return summarise(reports, faults, recovery, seed)
