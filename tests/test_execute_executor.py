@@ -1,0 +1,186 @@
+"""The executor on the simulated robot, with a stand-in planner over the shipped PDDL domain.
+
+The steps and the planner here are hand-built doubles of the plan package's (issue 5), so
+these tests pin the executor's behaviour alone: determinism, replanning, the partner,
+checkpoints and resuming.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pytest
+from pyperplan import grounding
+from pyperplan.heuristics.relaxation import hFFHeuristic
+from pyperplan.pddl.parser import Parser
+from pyperplan.search import astar_search
+
+from bakebot.data import data_path
+from bakebot.errors import PlanError
+from bakebot.execute import checkpoint as ckpt
+from bakebot.execute.events import Callback, Event, EventLog
+from bakebot.execute.executor import Executor
+from bakebot.execute.policy import FULL, PAPER
+from bakebot.kitchen import Action, Kind
+from bakebot.robot import FaultInjector, SimulatedRobot, load_fault_profile
+from bakebot.robot.faults import FaultProfile, FaultSpec
+
+INGREDIENTS = ("butter", "sugar")
+STATIC = {"left": "arm", "right": "arm", "p12": "pos", "p3": "pos", "p6": "pos", "p9": "pos",
+          "spatula": "spatula", "oven": "oven", "table": "location", "oven-front": "location",
+          "mixing-bowl": "mixer", "pan": "pan"}
+
+
+@dataclass(frozen=True)
+class Motion:
+    operator: str
+    args: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Step:
+    index: int
+    kind: str
+    action: Action
+    sentence: str
+    goal: frozenset[tuple[str, ...]]
+
+
+@dataclass
+class Plan:
+    steps: list[Step]
+    title: str = "test"
+    objects: tuple[str, ...] = INGREDIENTS
+
+
+class Planner:
+    """pyperplan over the shipped domain (what the plan package's planner does)."""
+
+    def solve(self, predicates: frozenset[tuple[str, ...]], goal: frozenset[tuple[str, ...]], objects: Any) -> list[Motion]:
+        objs = dict(STATIC) | {o: "bowl" for o in objects}
+        text = (
+            "(define (problem p) (:domain bakebot-kitchen) (:objects "
+            + " ".join(f"{o} - {t}" for o, t in objs.items())
+            + ") (:init " + " ".join("(" + " ".join(a) + ")" for a in sorted(predicates))
+            + ") (:goal (and " + " ".join("(" + " ".join(a) + ")" for a in sorted(goal)) + ")))"
+        )
+        domain = str(data_path("pddl", "domain.pddl"))
+        fd, path = tempfile.mkstemp(suffix=".pddl")
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        try:
+            parser = Parser(domain, path)
+            task = grounding.ground(parser.parse_problem(parser.parse_domain()))
+        finally:
+            os.unlink(path)
+        solution = astar_search(task, hFFHeuristic(task))
+        if solution is None:
+            raise PlanError("no motion plan")
+        return [Motion(op.name.strip("()").split()[0], tuple(op.name.strip("()").split()[1:])) for op in solution]
+
+
+@dataclass
+class Partner:
+    answer: str = "done"
+    asked: list[str] = field(default_factory=list)
+
+    def ask(self, step: Any, why: str) -> str:
+        self.asked.append(why)
+        return self.answer
+
+
+def pour(i: int, ing: str) -> Step:
+    return Step(i, "pour", Action(Kind.POUR, ing), f"Add the {ing}.", frozenset({("poured", ing), ("discarded", ing)}))
+
+
+def plan(human: bool = False) -> Plan:
+    steps = [
+        pour(0, "butter"),
+        Step(1, "mix", Action(Kind.MIX), "Beat.", frozenset({("mixed", "mixing-bowl")})),
+        pour(2, "sugar"),
+        Step(3, "scrape", Action(Kind.SCRAPE), "Spread.", frozenset({("empty", "mixing-bowl"), ("nonempty", "pan")})),
+        Step(4, "preheat", Action(Kind.PREHEAT, 350), "Heat.", frozenset({("oven-set", "oven")})),
+        Step(5, "bake", Action(Kind.BAKE, 15), "Bake.", frozenset({("baked", "pan"), ("pan-on-table", "pan")})),
+    ]
+    if human:
+        steps.insert(2, Step(2, "ask-human", Action(Kind.HUMAN), "Chop the walnuts.", frozenset()))
+        steps = [Step(n, s.kind, s.action, s.sentence, s.goal) for n, s in enumerate(steps)]
+    return Plan(steps)
+
+
+def executor(seed: int = 0, faults: FaultProfile | None = None, policy: Any = PAPER, partner: Any = None,
+             observers: Any = (), run_dir: Path | None = None, human: bool = False) -> Executor:
+    robot: Any = SimulatedRobot(INGREDIENTS, seed=seed)
+    if faults is not None:
+        robot = FaultInjector(robot, faults, seed)
+    return Executor(plan(human), robot, Planner(), partner or Partner(), policy, observers=observers,
+                    run_dir=run_dir, seed=seed)
+
+
+def test_a_clean_run_finishes_with_the_dish_baked() -> None:
+    report = executor().run()
+    assert report.finished, report.reason
+    world = report.final_world
+    assert world["contents"]["pan"] == ["butter", "sugar"] and world["baked_minutes"] == 15
+    assert [s.outcome for s in report.steps] == ["done"] * 6
+
+
+def test_one_seed_gives_identical_logs() -> None:
+    paper = load_fault_profile("paper")
+    a, b = EventLog(), EventLog()
+    ra = executor(7, paper, FULL, observers=[a]).run()
+    rb = executor(7, paper, FULL, observers=[b]).run()
+    assert a.events == b.events and ra.to_json() == rb.to_json()
+    assert executor(8, paper, FULL).run().to_json() != ra.to_json()
+
+
+def test_minor_failures_are_replanned() -> None:
+    slips = FaultProfile("t", (FaultSpec("grasp-failed", "minor", ("grasp-bowl",), 0.5),))
+    reports = [executor(s, slips, PAPER).run() for s in range(6)]
+    assert any(s.replans for r in reports for s in r.steps)
+    assert all(r.finished or "gave up" in r.reason for r in reports)
+
+
+def test_serious_fault_ends_a_paper_run_and_the_partner_redoes_it_under_full() -> None:
+    spill = FaultProfile("t", (FaultSpec("ingredient-spilled", "serious", ("pour-bowl",), 1.0, effect="spill"),))
+    stopped = executor(0, spill, PAPER).run()
+    assert not stopped.finished and "serious fault" in stopped.reason and stopped.faults[0]["severity"] == "serious"
+    partner = Partner()
+    rescued = executor(0, spill, FULL, partner=partner).run()
+    assert rescued.finished and len(partner.asked) == 2
+    assert rescued.final_world["contents"]["pan"] == ["butter", "sugar"]
+
+
+def test_unsupported_step_goes_to_the_partner_or_stops_cleanly() -> None:
+    done = executor(human=True).run()
+    assert done.finished and done.steps[2].outcome == "human" and done.human_requests[0]["answer"] == "done"
+    refused = executor(human=True, partner=Partner("abort")).run()
+    assert not refused.finished and "declined" in refused.reason and len(refused.steps) == 3
+
+
+def test_killed_midway_and_resumed_reaches_the_same_end(tmp_path: Path) -> None:
+    paper = load_fault_profile("paper")
+    whole = executor(3, paper, FULL, run_dir=tmp_path / "whole").run()
+
+    def boom(event: Event) -> None:
+        if event.kind == "motion" and event.step == 3:
+            raise RuntimeError("killed")
+
+    with pytest.raises(RuntimeError):
+        executor(3, paper, FULL, observers=[Callback(boom)], run_dir=tmp_path / "cut").run()
+    data = ckpt.load(tmp_path / "cut")
+    assert data["position"] == 3
+    resumed = executor(3, paper, FULL, run_dir=tmp_path / "cut").restore(data).run()
+    assert resumed.final_world == whole.final_world
+    assert resumed.to_json() == whole.to_json()
+
+
+def test_checkpoint_is_written_atomically(tmp_path: Path) -> None:
+    ckpt.write_json_atomic(tmp_path / "x.json", {"a": 1})
+    ckpt.write_json_atomic(tmp_path / "x.json", {"a": 2})
+    assert ckpt.json.loads((tmp_path / "x.json").read_text()) == {"a": 2}
+    assert [p.name for p in tmp_path.iterdir()] == ["x.json"]
