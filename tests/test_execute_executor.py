@@ -30,6 +30,7 @@ from bakebot.robot import FaultInjector, SimulatedRobot, load_fault_profile
 from bakebot.robot.faults import FaultProfile, FaultSpec
 
 INGREDIENTS = ("butter", "sugar")
+Atom = tuple[str, ...]
 STATIC = {"left": "arm", "right": "arm", "p12": "pos", "p3": "pos", "p6": "pos", "p9": "pos",
           "spatula": "spatula", "oven": "oven", "table": "location", "oven-front": "location",
           "mixing-bowl": "mixer", "pan": "pan"}
@@ -60,7 +61,7 @@ class Plan:
 class Planner:
     """pyperplan over the shipped domain (what the plan package's planner does)."""
 
-    def solve(self, predicates: frozenset[tuple[str, ...]], goal: frozenset[tuple[str, ...]], objects: Any) -> list[Motion]:
+    def solve(self, predicates: frozenset[Atom], goal: frozenset[Atom], objects: Any) -> list[Motion]:
         objs = dict(STATIC) | {o: "bowl" for o in objects}
         text = (
             "(define (problem p) (:domain bakebot-kitchen) (:objects "
