@@ -26,7 +26,7 @@ def _register() -> None:
     from bakebot.cli import corpus as _corpus
     from bakebot.cli import demo as _demo
 
-    for module in (_corpus, _demo, __import__("bakebot.cli.read", fromlist=["register"])):
+    for module in (_corpus, _demo, __import__("bakebot.cli.read", fromlist=["register"]), __import__("bakebot.cli.run", fromlist=["register"])):  # noqa: E501
         module.register(app)
 
 
