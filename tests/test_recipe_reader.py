@@ -120,3 +120,11 @@ def test_cli_read_ids(corpus_root: Path, capsys: pytest.CaptureFixture[str]) -> 
         main(["read", "--ids", str(corpus_root / "bakebot" / "dev"), "--show", "0"])
     out = capsys.readouterr().out
     assert "lines match the corpus" in out and "%" in out
+
+
+def test_huge_ingredient_list_is_refused_quickly() -> None:
+    from bakebot.recipe import read_text
+
+    text = "T\nIngredients\n" + "2 cups flour\n" * 5000 + "Instructions\nMix well.\n"
+    with pytest.raises(RecipeReadError, match="more than 500 ingredient lines"):
+        read_text(text)

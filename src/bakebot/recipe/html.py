@@ -17,7 +17,7 @@ from recipe_scrapers import scrape_html
 from bakebot.errors import RecipeReadError
 from bakebot.recipe.ingredients import kitchen
 from bakebot.recipe.model import HTML, IngredientGroup, Recipe
-from bakebot.recipe.text import parse_text
+from bakebot.recipe.text import MAX_INGREDIENT_LINES, parse_text
 
 _CANONICAL = re.compile(r"<link[^>]{0,300}?rel=[\"']canonical[\"'][^>]{0,300}?>", re.IGNORECASE)
 _OG_URL = re.compile(r"<meta[^>]{0,300}?property=[\"']og:url[\"'][^>]{0,300}?>", re.IGNORECASE)
@@ -36,6 +36,8 @@ def parse_html(page: str, name: str = "<html>") -> Recipe:
         raise RecipeReadError(name, f"no schema.org Recipe data in the page ({type(e).__name__})") from None
     title = _field(scraper.title)
     lines = tuple(x for x in (_clean(i) for i in _list(scraper.ingredients)) if x)
+    if len(lines) > MAX_INGREDIENT_LINES:
+        raise RecipeReadError(name, f"more than {MAX_INGREDIENT_LINES} ingredient lines: this is no recipe")
     groups = _groups(scraper, lines)
     steps = tuple(x for x in (_clean(s) for s in _steps(scraper)) if x)
     if not title and not lines and not steps:

@@ -122,31 +122,35 @@ def derive_id(text: str) -> str:
 
 def ingredient_ids(lines: Iterable[str]) -> list[str]:
     """The unique ids of an ingredient list, in order: a repeated food gets ``-2``, ``-3``..."""
-    out: list[str] = []
-    taken: set[str] = set()
-    for line in lines:
-        out.append(_unique(derive_id(line), taken))
-        taken.add(out[-1])
-    return out
+    return _unique_ids([derive_id(line) for line in lines])
 
 
 def kitchen(lines: Iterable[str]) -> tuple[KitchenIngredient, ...]:
     """One :class:`KitchenIngredient` per line, with unique ids."""
-    out: list[KitchenIngredient] = []
+    texts = list(lines)
+    parsed = [parse_line(line) for line in texts]
+    ids = _unique_ids(["-".join(p.words) or "ingredient" for p in parsed])
+    return tuple(
+        KitchenIngredient(iid, line, p.name, p.quantity, p.unit, p.preparation)
+        for iid, line, p in zip(ids, texts, parsed, strict=True)
+    )
+
+
+def _unique_ids(bases: list[str]) -> list[str]:
+    out: list[str] = []
     taken: set[str] = set()
-    for line in lines:
-        parsed = parse_line(line)
-        iid = _unique("-".join(parsed.words) or "ingredient", taken)
+    next_n: dict[str, int] = {}
+    for base in bases:
+        iid, n = base, next_n.get(base, 2)
+        if iid in taken:
+            iid = f"{base}-{n}"
+            while iid in taken:
+                n += 1
+                iid = f"{base}-{n}"
+            next_n[base] = n + 1
         taken.add(iid)
-        out.append(KitchenIngredient(iid, line, parsed.name, parsed.quantity, parsed.unit, parsed.preparation))
-    return tuple(out)
-
-
-def _unique(base: str, taken: set[str]) -> str:
-    iid, n = base, 2
-    while iid in taken:
-        iid, n = f"{base}-{n}", n + 1
-    return iid
+        out.append(iid)
+    return out
 
 
 def _measure(plain: str) -> tuple[float | None, str | None]:

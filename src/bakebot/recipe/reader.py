@@ -8,7 +8,8 @@ page's data, as some sites serve it); markup (``<!doctype``, ``<html``, ``<head`
 Limits, so that no input can make the reader hang or eat the memory: a file larger than
 :data:`MAX_PAGE_BYTES` (4 MB) is refused unread; a page may use all of it, a text or
 corpus file at most :data:`MAX_TEXT_BYTES` (2 MB). A file with NUL bytes or mostly
-control characters is binary and refused. Every refusal is a :class:`RecipeReadError`.
+control characters is binary and refused; so is an ingredient list of more than 500
+lines. Every refusal is a :class:`RecipeReadError`.
 """
 
 from __future__ import annotations

@@ -11,6 +11,8 @@ period, and add the ones ``pysbd`` misses:
 - a split where the source has no space (``until juicy.Set aside``).
 
 Every pattern here is linear: no nested quantifiers, so no input can make it backtrack.
+``pysbd`` takes time quadratic in the length of its text, so a step longer than
+:data:`PYSBD_MAX_CHARS` is split by the recipe rules alone.
 """
 
 from __future__ import annotations
@@ -19,6 +21,8 @@ import re
 from functools import lru_cache
 
 import pysbd
+
+PYSBD_MAX_CHARS = 2000
 
 
 def _words(text: str) -> frozenset[str]:
@@ -69,7 +73,7 @@ def _candidates(text: str) -> set[int]:
     """Positions where a sentence may start: pysbd's, after ``. `` and after ``.X`` with no space."""
     cuts: set[int] = set()
     pos = 0
-    for piece in _segmenter().segment(text):
+    for piece in _segmenter().segment(text) if len(text) <= PYSBD_MAX_CHARS else ():
         found = text.find(piece, pos)
         if found < 0:
             continue

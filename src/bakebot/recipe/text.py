@@ -51,6 +51,10 @@ _VERBS = _words(
 )
 
 
+#: a longer ingredient list is refused (each line costs a parse)
+MAX_INGREDIENT_LINES = 500
+
+
 @dataclass(frozen=True, slots=True)
 class _Parts:
     title: str
@@ -93,6 +97,8 @@ def _parse(text: str, name: str) -> _Parts:
     else:
         title_lines = lines[:1]
         ing_block, step_block = _split_by_shape(lines[1:])
+    if len(ing_block) > MAX_INGREDIENT_LINES:
+        raise RecipeReadError(name, f"more than {MAX_INGREDIENT_LINES} ingredient lines: this is no recipe")
     title = _title(title_lines, name)
     steps = _steps(step_block)
     if not steps:
