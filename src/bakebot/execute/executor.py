@@ -158,7 +158,7 @@ class Executor:
                 entry = {"status": out.status.value, "operator": operator, "args": list(args), "reason": out.reason,
                          "cause": out.cause, "clock": self.robot.clock(), "step": record.index}
                 self._failure(record, entry)
-                if out.cause and out.cause not in ("precondition", "unknown-operator"):
+                if out.is_fault:
                     self.faults.append({**entry, "severity": "serious" if out.status is Status.FAULT else "minor"})
                 if out.status is Status.FAULT:
                     serious = out.reason

@@ -19,6 +19,7 @@ from typing import Any
 
 from bakebot.execute.report import DONE, HUMAN, RunReport
 from bakebot.kitchen import ActionPlan
+from bakebot.robot.interface import PHYSICAL_CAUSES
 
 PAPER_RUNS = 27
 PAPER_FINISHED = 16
@@ -39,6 +40,8 @@ class TrialSummary:
     recovery: str
     seed: int
     human_steps: int = 0
+    #: failures the world explains (a grasp position blocked, a motion in the wrong state), by cause
+    failures: dict[str, int] = field(default_factory=dict)
     stop_reasons: dict[str, int] = field(default_factory=dict)
     paper: dict[str, float] = field(
         default_factory=lambda: {"runs": PAPER_RUNS, "finished": PAPER_FINISHED, "mean_minutes": PAPER_MEAN_MINUTES}
@@ -89,6 +92,7 @@ def summarise(reports: list[RunReport], faults: str, recovery: str, seed: int) -
     minutes = [r.minutes for r in done]
     by_kind: dict[str, list[float]] = defaultdict(list)
     seen: Counter[str] = Counter()
+    physical: Counter[str] = Counter()
     stops: Counter[str] = Counter()
     human = 0
     for r in reports:
@@ -96,6 +100,9 @@ def summarise(reports: list[RunReport], faults: str, recovery: str, seed: int) -
             if s.outcome in (DONE, HUMAN):
                 by_kind[s.kind].append(s.end - s.start)
             human += s.outcome == HUMAN
+            for f in s.failures:
+                if f.get("cause") in PHYSICAL_CAUSES:
+                    physical[str(f["cause"])] += 1
         for f in r.faults:
             seen[str(f.get("cause"))] += 1
         if r.outcome != DONE:
@@ -111,6 +118,7 @@ def summarise(reports: list[RunReport], faults: str, recovery: str, seed: int) -
         recovery=recovery,
         seed=seed,
         human_steps=human,
+        failures=dict(sorted(physical.items())),
         stop_reasons=dict(sorted(stops.items())),
     )
 

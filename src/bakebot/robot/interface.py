@@ -43,6 +43,11 @@ class Status(enum.Enum):
     FAULT = "fault"
 
 
+#: causes of a failure that come from the world itself (a motion asked for in the wrong
+#: state, a grasp position blocked or out of reach), not from a fault of the robot
+PHYSICAL_CAUSES = frozenset({"precondition", "unknown-operator", "grasp-blocked", "out-of-reach"})
+
+
 @dataclass(frozen=True, slots=True)
 class Outcome:
     """The result of one motion primitive: its status, why, and the minutes it took."""
@@ -56,6 +61,11 @@ class Outcome:
     @property
     def ok(self) -> bool:
         return self.status is Status.SUCCESS
+
+    @property
+    def is_fault(self) -> bool:
+        """A fault of the robot (minor or serious), not a failure the world explains."""
+        return not self.ok and self.cause not in PHYSICAL_CAUSES
 
 
 @dataclass(frozen=True, slots=True)

@@ -274,7 +274,12 @@ def transition(
         return _fail(world, 0.0, f"no motion primitive {operator!r} on this robot", "unknown-operator")
     result = handler(world, args, params)
     if isinstance(result, str):
-        return _fail(world, round(minutes / 2, 3), result, "precondition")
+        cause = "precondition"
+        if "blocked by" in result:
+            cause = "grasp-blocked"
+        elif "out of reach" in result:
+            cause = "out-of-reach"
+        return _fail(world, round(minutes / 2, 3), result, cause)
     new = replace(result, clock=round(world.clock + minutes, 3))
     return new, Outcome(Status.SUCCESS, minutes)
 
