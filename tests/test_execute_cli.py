@@ -1,0 +1,107 @@
+"""``bakebot run`` and ``bakebot trials`` end to end, on the real plan package."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from bakebot.cli import app
+from bakebot.data import demo_recipe
+
+AFGHAN = str(demo_recipe(ext="json"))
+runner = CliRunner()
+
+
+def run(*args: str) -> tuple[int, str]:
+    result = runner.invoke(app, list(args))
+    return result.exit_code, result.output
+
+
+def test_run_afghan_without_faults_finishes(tmp_path: Path) -> None:
+    code, out = run("run", AFGHAN, "--partner", "auto", "--faults", "none", "--gold", "--out", str(tmp_path))
+    assert code == 0, out
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert report["outcome"] == "done" and report["final_world"]["baked_minutes"] == 15
+    assert {"plan", "steps", "faults", "human_requests", "final_world"} <= set(report)
+    assert all({"start", "end", "outcome", "tries"} <= set(s) for s in report["steps"])
+    assert (tmp_path / "timeline.png").stat().st_size > 1000
+    assert (tmp_path / "checkpoint.json").is_file()
+    assert "butter" in out and "done" in out
+
+
+def test_run_json_and_seeded_determinism(tmp_path: Path) -> None:
+    reports = []
+    for name in ("a", "b"):
+        code, _ = run("run", AFGHAN, "--partner", "auto", "--faults", "paper", "--seed", "5", "--gold",
+                      "--json", "--out", str(tmp_path / name))
+        assert code in (0, 1)
+        reports.append(json.loads((tmp_path / name / "report.json").read_text()))
+    assert reports[0] == reports[1]
+    log_a = json.loads((tmp_path / "a" / "checkpoint.json").read_text())["log"]
+    log_b = json.loads((tmp_path / "b" / "checkpoint.json").read_text())["log"]
+    assert log_a == log_b
+
+
+@pytest.mark.parametrize(
+    "args",
+    [("run", "no-such-recipe.json", "--partner", "auto"), ("run", AFGHAN, "--faults", "often"),
+     ("run", AFGHAN, "--recovery", "pray"), ("run", "--resume", "no-such-run-dir")],
+)
+def test_bad_input_exits_2(args: tuple[str, ...]) -> None:
+    code, _ = run(*args)
+    assert code == 2
+
+
+def test_trials_json_has_the_figures() -> None:
+    code, out = run("trials", AFGHAN, "-n", "4", "--faults", "paper", "--recovery", "full", "--json",
+                    "--processes", "2")
+    assert code == 0, out
+    d = json.loads(out)
+    assert {"runs", "finished", "mean_minutes", "std_minutes", "minutes_by_primitive", "faults"} <= set(d)
+    assert d["runs"] == 4 and 0 <= d["finished"] <= 4
+
+
+def test_sigterm_leaves_a_resumable_run(tmp_path: Path) -> None:
+    cut, whole = tmp_path / "cut", tmp_path / "whole"
+    base = [sys.executable, "-c", "import sys; from bakebot.cli import main; main(sys.argv[1:])"]
+    args = [AFGHAN, "--partner", "auto", "--faults", "paper", "--recovery", "full", "--seed", "2", "--gold"]
+    env = dict(os.environ, COLUMNS="100")
+    proc = subprocess.Popen([*base, "run", *args, "--out", str(cut), "--pace", "0.02"], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 30
+    while not (cut / "checkpoint.json").exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.3)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130, err
+    assert "--resume" in err
+    position = json.loads((cut / "checkpoint.json").read_text())["position"]
+    assert position >= 1
+    resumed = subprocess.run([*base, "run", "--resume", str(cut)], env=env, capture_output=True, text=True,
+                             timeout=60)
+    assert resumed.returncode in (0, 1), resumed.stderr
+    done = subprocess.run([*base, "run", *args, "--out", str(whole)], env=env, capture_output=True, text=True,
+                          timeout=60)
+    assert done.returncode == resumed.returncode
+    a = json.loads((cut / "report.json").read_text())
+    b = json.loads((whole / "report.json").read_text())
+    assert a["final_world"] == b["final_world"] and a["steps"] == b["steps"]
+
+
+def test_dev_recipes_finish_with_the_scripted_partner(corpus_root: Path, tmp_path: Path) -> None:
+    dev = sorted((corpus_root / "bakebot" / "dev").glob("*.json"))
+    if not dev:
+        pytest.skip(f"no dev recipes under {corpus_root / 'bakebot' / 'dev'}")
+    for path in dev[:: max(1, len(dev) // 4)][:4]:
+        code, out = run("run", str(path), "--partner", "auto", "--faults", "none", "--gold",
+                        "--out", str(tmp_path / path.stem))
+        assert code == 0, f"{path.name}: {out[-2000:]}"
