@@ -27,7 +27,7 @@ from bakebot.execute.events import Event, Observer
 from bakebot.execute.policy import Policy
 from bakebot.execute.report import DONE, HUMAN, STOPPED, RunReport, StepRecord
 from bakebot.robot.interface import Atom, Robot, Status
-from bakebot.robot.layout import MIXING_BOWL, Placement, free_positions
+from bakebot.robot.layout import GRASP_POSITIONS, MIXING_BOWL, Placement, free_positions
 
 #: minutes the partner takes for a step (the simulated kitchen's assumption)
 HUMAN_MINUTES = 5.0
@@ -126,7 +126,7 @@ class Executor:
         while record.tries < self.policy.max_tries:
             record.tries += 1
             objects = self.robot.perceive() if P.at_table(self.robot.predicates()) else ()
-            state = self.robot.predicates() - excluded
+            state = _one_grasp_each(self.robot.predicates() - excluded)
             if goal <= state:
                 record.outcome = DONE
                 return
@@ -276,6 +276,19 @@ class Executor:
         self.faults = list(data["faults"])
         self.human_requests = list(data["human_requests"])
         return self
+
+
+def _one_grasp_each(state: frozenset[Atom]) -> frozenset[Atom]:
+    """``state`` with one ``reachable`` position per bowl: the first free one in the order
+    6, 3, 9, 12 o'clock. The executor, not the search, picks the grasp (paper 4.4 step 3)."""
+    order = {P.grasp_object(p): n for n, p in enumerate(GRASP_POSITIONS)}
+    best: dict[str, Atom] = {}
+    for atom in state:
+        if atom[0] == "reachable" and len(atom) == 3:
+            kept = best.get(atom[1])
+            if kept is None or order.get(atom[2], 99) < order.get(kept[2], 99):
+                best[atom[1]] = atom
+    return frozenset(a for a in state if a[0] != "reachable") | frozenset(best.values())
 
 
 def _world_of(snapshot: Mapping[str, Any]) -> dict[str, Any]:

@@ -62,6 +62,11 @@ def describe(step: Any) -> dict[str, Any]:
     }
 
 
+def grasp_object(clock: str) -> str:
+    """The planning object of an o'clock grasp position."""
+    return N.position(clock)
+
+
 def at_table(predicates: frozenset[Atom]) -> bool:
     return ("base-at", N.TABLE) in predicates
 
