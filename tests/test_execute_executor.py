@@ -185,3 +185,23 @@ def test_checkpoint_is_written_atomically(tmp_path: Path) -> None:
     ckpt.write_json_atomic(tmp_path / "x.json", {"a": 2})
     assert ckpt.json.loads((tmp_path / "x.json").read_text()) == {"a": 2}
     assert [p.name for p in tmp_path.iterdir()] == ["x.json"]
+
+
+def test_full_recovery_tries_another_grasp_position_after_a_blocked_one() -> None:
+    # In the five-bowl layout the flour bowl's 6 o'clock side is just too close to the
+    # mixing bowl; noisy perception sometimes shows it free.
+    ingredients = ("butter", "sugar", "flour", "cocoa", "cornflakes")
+    plan = Plan([pour(0, "flour")], objects=ingredients)
+    seen = {"paper": 0, "full": 0}
+    for policy in (PAPER, FULL):
+        for seed in range(12):
+            log = EventLog()
+            robot = SimulatedRobot(ingredients, seed=seed)
+            Executor(plan, robot, Planner(), Partner(), policy, observers=[log], seed=seed).run()
+            grasps = [e.data for e in log.events if e.kind == "motion" and e.data["operator"] == "grasp-bowl"]
+            for before, after in zip(grasps, grasps[1:], strict=False):
+                if before["cause"] == "grasp-blocked":
+                    seen[policy.name] += 1
+                    if policy is FULL:
+                        assert after["args"][2] != before["args"][2]
+    assert seen["full"] >= 1
