@@ -1,0 +1,78 @@
+"""Pictures of a baking plan: Graphviz text and a PNG drawn with matplotlib."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from bakebot.plan.baking import BakingPlan
+from bakebot.plan.machine import ABORTED, DONE
+from bakebot.plan.motion import MotionStep
+
+
+def _quote(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def to_dot(plan: BakingPlan, motions: Mapping[int, Sequence[MotionStep]] | None = None) -> str:
+    """The state machine as Graphviz text: robot states as boxes, ask-human states as ellipses.
+
+    With ``motions`` each robot state is a cluster holding its motion primitives.
+    """
+    lines = [f"digraph {_quote(plan.title or 'plan')} {{", "  rankdir=TB;", '  node [fontname="Helvetica"];']
+    names: list[str] = []
+    for step in plan.steps:
+        label = f"{step.index}. {step.label()}"
+        children = (motions or {}).get(step.index, ())
+        if children:
+            lines.append(f"  subgraph {_quote('cluster_' + step.name)} {{")
+            lines.append(f"    label={_quote(label)}; style=rounded;")
+            prev = None
+            for n, m in enumerate(children, 1):
+                node = f"{step.name}.{n:02d}"
+                lines.append(f"    {_quote(node)} [shape=box, label={_quote(str(m))}];")
+                if prev is not None:
+                    lines.append(f"    {_quote(prev)} -> {_quote(node)};")
+                prev = node
+            lines.append("  }")
+            names.append(f"{step.name}.01|{step.name}.{len(children):02d}")
+        else:
+            shape = "ellipse, style=filled, fillcolor=lightyellow" if step.is_human else "box"
+            lines.append(f"  {_quote(step.name)} [shape={shape}, label={_quote(label)}];")
+            names.append(f"{step.name}|{step.name}")
+    lines.append(f"  {_quote(DONE)} [shape=doublecircle];")
+    lines.append(f"  {_quote(ABORTED)} [shape=octagon, color=red];")
+    names.append(f"{DONE}|{DONE}")
+    for a, b in zip(names, names[1:], strict=False):
+        lines.append(f"  {_quote(a.split('|')[1])} -> {_quote(b.split('|')[0])} [label=advance];")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def draw_png(plan: BakingPlan, path: str | Path) -> Path:
+    """Draw the state machine as a column of states (robot in blue, human in yellow)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = list(plan.steps)
+    n = len(steps) + 1
+    fig, ax = plt.subplots(figsize=(7, max(2.0, 0.55 * n + 0.8)))
+    ax.set_xlim(0, 10)
+    ax.set_ylim(-n, 1)
+    ax.axis("off")
+    ax.set_title(f"{plan.title} ({plan.profile.name} profile)", fontsize=11)
+    labels = [(f"{s.index}. {s.label()}", s.is_human) for s in steps] + [(DONE, False)]
+    for k, (label, human) in enumerate(labels):
+        y = -k
+        color = "#fff3b0" if human else ("#d8e8ff" if label != DONE else "#dddddd")
+        ax.text(5, y, label, ha="center", va="center", fontsize=9,
+                bbox={"boxstyle": "round,pad=0.35", "facecolor": color, "edgecolor": "#333333"})
+        if k + 1 < len(labels):
+            ax.annotate("", xy=(5, y - 0.72), xytext=(5, y - 0.28),
+                        arrowprops={"arrowstyle": "->", "color": "#333333"})
+    out = Path(path)
+    fig.savefig(out, dpi=100, bbox_inches="tight")
+    plt.close(fig)
+    return out
