@@ -1,45 +1,31 @@
-"""The executor on the simulated robot, with a stand-in planner over the shipped PDDL domain.
+"""The executor on the simulated robot, with hand-built baking steps.
 
-The steps and the planner here are hand-built doubles of the plan package's (issue 5), so
-these tests pin the executor's behaviour alone: determinism, replanning, the partner,
-checkpoints and resuming.
+The steps are built from the plan package's primitives (goals with the rest pose), not
+assembled from a recipe, so these tests pin the executor's behaviour alone:
+determinism, replanning, the partner, checkpoints and resuming.
 """
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import pytest
-from pyperplan import grounding
-from pyperplan.heuristics.relaxation import hFFHeuristic
-from pyperplan.pddl.parser import Parser
-from pyperplan.search import astar_search
 
-from bakebot.data import data_path
-from bakebot.errors import PlanError
 from bakebot.execute import checkpoint as ckpt
 from bakebot.execute.events import Callback, Event, EventLog
 from bakebot.execute.executor import Executor
 from bakebot.execute.policy import FULL, PAPER
 from bakebot.kitchen import Action, Kind
+from bakebot.plan.motion import PyperplanPlanner
+from bakebot.plan.primitives import PRIMITIVES
+from bakebot.plan.vocabulary import Atom, bowl, objects_for
 from bakebot.robot import FaultInjector, SimulatedRobot, load_fault_profile
 from bakebot.robot.faults import FaultProfile, FaultSpec
 
 INGREDIENTS = ("butter", "sugar")
-Atom = tuple[str, ...]
-STATIC = {"left": "arm", "right": "arm", "p12": "pos", "p3": "pos", "p6": "pos", "p9": "pos",
-          "spatula": "spatula", "oven": "oven", "table": "location", "oven-front": "location",
-          "mixing-bowl": "mixer", "pan": "pan"}
-
-
-@dataclass(frozen=True)
-class Motion:
-    operator: str
-    args: tuple[str, ...]
+PLANNER = PyperplanPlanner()
 
 
 @dataclass(frozen=True)
@@ -48,40 +34,17 @@ class Step:
     kind: str
     action: Action
     sentence: str
-    goal: frozenset[tuple[str, ...]]
+    goal: frozenset[Atom]
 
 
 @dataclass
 class Plan:
     steps: list[Step]
     title: str = "test"
-    objects: tuple[str, ...] = INGREDIENTS
 
 
-class Planner:
-    """pyperplan over the shipped domain (what the plan package's planner does)."""
-
-    def solve(self, predicates: frozenset[Atom], goal: frozenset[Atom], objects: Any) -> list[Motion]:
-        objs = dict(STATIC) | {o: "bowl" for o in objects}
-        text = (
-            "(define (problem p) (:domain bakebot-kitchen) (:objects "
-            + " ".join(f"{o} - {t}" for o, t in objs.items())
-            + ") (:init " + " ".join("(" + " ".join(a) + ")" for a in sorted(predicates))
-            + ") (:goal (and " + " ".join("(" + " ".join(a) + ")" for a in sorted(goal)) + ")))"
-        )
-        domain = str(data_path("pddl", "domain.pddl"))
-        fd, path = tempfile.mkstemp(suffix=".pddl")
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        try:
-            parser = Parser(domain, path)
-            task = grounding.ground(parser.parse_problem(parser.parse_domain()))
-        finally:
-            os.unlink(path)
-        solution = astar_search(task, hFFHeuristic(task))
-        if solution is None:
-            raise PlanError("no motion plan")
-        return [Motion(op.name.strip("()").split()[0], tuple(op.name.strip("()").split()[1:])) for op in solution]
+def goal(kind: str, ingredient: str | None = None) -> frozenset[Atom]:
+    return PRIMITIVES[kind].bind(bowl(ingredient) if ingredient else None).goal
 
 
 @dataclass
@@ -89,23 +52,23 @@ class Partner:
     answer: str = "done"
     asked: list[str] = field(default_factory=list)
 
-    def ask(self, step: Any, why: str) -> str:
-        self.asked.append(why)
+    def ask(self, request: str) -> str:
+        self.asked.append(request)
         return self.answer
 
 
 def pour(i: int, ing: str) -> Step:
-    return Step(i, "pour", Action(Kind.POUR, ing), f"Add the {ing}.", frozenset({("poured", ing), ("discarded", ing)}))
+    return Step(i, "pour", Action(Kind.POUR, ing), f"Add the {ing}.", goal("pour", ing))
 
 
 def plan(human: bool = False) -> Plan:
     steps = [
         pour(0, "butter"),
-        Step(1, "mix", Action(Kind.MIX), "Beat.", frozenset({("mixed", "mixing-bowl")})),
+        Step(1, "mix", Action(Kind.MIX), "Beat.", goal("mix")),
         pour(2, "sugar"),
-        Step(3, "scrape", Action(Kind.SCRAPE), "Spread.", frozenset({("empty", "mixing-bowl"), ("nonempty", "pan")})),
-        Step(4, "preheat", Action(Kind.PREHEAT, 350), "Heat.", frozenset({("oven-set", "oven")})),
-        Step(5, "bake", Action(Kind.BAKE, 15), "Bake.", frozenset({("baked", "pan"), ("pan-on-table", "pan")})),
+        Step(3, "scrape", Action(Kind.SCRAPE), "Spread.", goal("scrape")),
+        Step(4, "preheat", Action(Kind.PREHEAT, 350), "Heat.", goal("preheat")),
+        Step(5, "bake", Action(Kind.BAKE, 15), "Bake.", goal("bake")),
     ]
     if human:
         steps.insert(2, Step(2, "ask-human", Action(Kind.HUMAN), "Chop the walnuts.", frozenset()))
@@ -118,8 +81,8 @@ def executor(seed: int = 0, faults: FaultProfile | None = None, policy: Any = PA
     robot: Any = SimulatedRobot(INGREDIENTS, seed=seed)
     if faults is not None:
         robot = FaultInjector(robot, faults, seed)
-    return Executor(plan(human), robot, Planner(), partner or Partner(), policy, observers=observers,
-                    run_dir=run_dir, seed=seed)
+    return Executor(plan(human), robot, PLANNER, partner or Partner(), policy, objects_for(INGREDIENTS),
+                    observers=observers, run_dir=run_dir, seed=seed)
 
 
 def test_a_clean_run_finishes_with_the_dish_baked() -> None:
@@ -160,7 +123,7 @@ def test_unsupported_step_goes_to_the_partner_or_stops_cleanly() -> None:
     done = executor(human=True).run()
     assert done.finished and done.steps[2].outcome == "human" and done.human_requests[0]["answer"] == "done"
     refused = executor(human=True, partner=Partner("abort")).run()
-    assert not refused.finished and "declined" in refused.reason and len(refused.steps) == 3
+    assert not refused.finished and "answered abort" in refused.reason and len(refused.steps) == 3
 
 
 def test_killed_midway_and_resumed_reaches_the_same_end(tmp_path: Path) -> None:
@@ -191,13 +154,14 @@ def test_full_recovery_tries_another_grasp_position_after_a_blocked_one() -> Non
     # In the five-bowl layout the flour bowl's 6 o'clock side is just too close to the
     # mixing bowl; noisy perception sometimes shows it free.
     ingredients = ("butter", "sugar", "flour", "cocoa", "cornflakes")
-    plan = Plan([pour(0, "flour")], objects=ingredients)
+    plan = Plan([pour(0, "flour")])
     seen = {"paper": 0, "full": 0}
     for policy in (PAPER, FULL):
         for seed in range(12):
             log = EventLog()
             robot = SimulatedRobot(ingredients, seed=seed)
-            Executor(plan, robot, Planner(), Partner(), policy, observers=[log], seed=seed).run()
+            objects = objects_for(ingredients)
+            Executor(plan, robot, PLANNER, Partner(), policy, objects, observers=[log], seed=seed).run()
             grasps = [e.data for e in log.events if e.kind == "motion" and e.data["operator"] == "grasp-bowl"]
             for before, after in zip(grasps, grasps[1:], strict=False):
                 if before["cause"] == "grasp-blocked":

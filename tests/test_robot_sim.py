@@ -7,6 +7,7 @@ import random
 import pytest
 
 from bakebot.errors import ConfigError
+from bakebot.plan.vocabulary import OBSERVABLE, OUTCOMES
 from bakebot.robot import FaultInjector, SimulatedRobot, Status, World, load_durations, load_fault_profile
 from bakebot.robot.faults import FaultProfile, FaultSpec
 from bakebot.robot.interface import Detection, Robot
@@ -15,12 +16,12 @@ from bakebot.robot.perception import merge, name_clusters, perceive
 
 POUR = [
     ("detect-objects", ("table",)),
-    ("grasp-bowl", ("left", "butter", "p3", "table")),
-    ("lift-bowl", ("left", "butter", "p3")),
-    ("move-upright", ("left", "butter", "p3", "mixing-bowl")),
-    ("pour-bowl", ("left", "butter", "p3", "mixing-bowl")),
-    ("shake-bowl", ("left", "butter", "p3")),
-    ("discard-bowl", ("left", "butter", "p3", "mixing-bowl")),
+    ("grasp-bowl", ("left", "bowl-butter", "p3", "table")),
+    ("lift-bowl", ("left", "bowl-butter", "p3")),
+    ("move-upright", ("left", "bowl-butter", "p3", "mixing-bowl")),
+    ("pour-bowl", ("left", "bowl-butter", "p3", "mixing-bowl")),
+    ("shake-bowl", ("left", "bowl-butter", "p3")),
+    ("discard-bowl", ("left", "bowl-butter", "p3", "mixing-bowl")),
 ]
 
 
@@ -62,19 +63,21 @@ def test_simulated_robot_meets_the_contract_and_pours() -> None:
     robot = SimulatedRobot(["butter", "sugar"], seed=1)
     assert isinstance(robot, Robot)
     robot.perceive()
-    assert ("reachable", "butter", "p6") in robot.predicates()
+    assert ("reachable", "bowl-butter", "p6") in robot.predicates()
     for op, args in POUR:
         assert robot.execute(op, args).ok
     assert robot.world.content("mixing-bowl") == ("butter",)
     atoms = robot.predicates()
-    assert {("poured", "butter"), ("discarded", "butter"), ("nonempty", "mixing-bowl")} <= atoms
+    assert {("poured", "bowl-butter"), ("discarded", "bowl-butter"), ("nonempty", "mixing-bowl")} <= atoms
+    assert not {a for a in atoms if a[0] in OUTCOMES}
+    assert {a[0] for a in atoms} <= OBSERVABLE
     assert 4 < robot.clock() < 14  # about 8 minutes (paper 5.1)
 
 
 def test_physical_precondition_fails_without_changing_the_world() -> None:
     robot = SimulatedRobot(["butter"], seed=0)
     before = robot.world
-    out = robot.execute("lift-bowl", ("left", "butter", "p6"))
+    out = robot.execute("lift-bowl", ("left", "bowl-butter", "p6"))
     assert out.status is Status.FAILURE and "not holding" in out.reason
     assert robot.world.bowls == before.bowls and robot.clock() > 0
 

@@ -79,12 +79,12 @@ class Pacer(Observer):
 
 
 def _partner(name: str) -> Any:
-    from bakebot.plan import ScriptedPartner, TerminalPartner
+    from bakebot.plan import AutoPartner, TerminalPartner
 
     if name == "auto":
-        return ScriptedPartner()
+        return AutoPartner()
     if name == "terminal":
-        return TerminalPartner()
+        return TerminalPartner(output=sys.stderr)
     raise BakebotError(f"unknown partner {name!r}; expected terminal or auto")
 
 

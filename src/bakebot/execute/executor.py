@@ -31,10 +31,14 @@ from bakebot.robot.layout import GRASP_POSITIONS, MIXING_BOWL, Placement, free_p
 
 #: minutes the partner takes for a step (the simulated kitchen's assumption)
 HUMAN_MINUTES = 5.0
+#: how often a partner's "retry" sends the step back to the robot (or, for a
+#: user-interaction state, how often the partner is asked again)
+RETRY_ROUNDS = 2
 
 
 class Executor:
-    """Runs ``plan`` on ``robot``. Construct, then :meth:`run`; or :meth:`resume` from a run folder."""
+    """Runs ``plan`` on ``robot``; ``objects`` maps every planning object to its type
+    (``vocabulary.objects_for``). Construct, then :meth:`run`; or :meth:`restore` a checkpoint first."""
 
     def __init__(
         self,
@@ -43,6 +47,7 @@ class Executor:
         planner: Any,
         partner: Any,
         policy: Policy,
+        objects: Mapping[str, str],
         observers: Iterable[Observer] = (),
         run_dir: str | Path | None = None,
         seed: int = 0,
@@ -53,6 +58,7 @@ class Executor:
         self.planner = planner
         self.partner = partner
         self.policy = policy
+        self.objects = dict(objects)
         self.observers = list(observers)
         self.run_dir = Path(run_dir) if run_dir is not None else None
         self.seed = seed
@@ -106,12 +112,11 @@ class Executor:
     # --- one baking primitive ------------------------------------------------------------
     def _run_step(self, step: Any) -> StepRecord:
         index = P.index_of(step, self.position)
-        self.robot.begin()
         record = StepRecord(index, P.kind_of(step), P.action_text(step), P.sentence_of(step), self.robot.clock())
         self._emit("step-start", index, P.describe(step))
         goal = P.goal_of(step)
         if P.is_user_interaction(step):
-            self._hand_over(step, record, goal, "the robot has no baking primitive for this step")
+            self._user_step(step, record)
         else:
             self._robot_step(step, record, goal)
         record.end = self.robot.clock()
@@ -119,26 +124,49 @@ class Executor:
         return record
 
     def _robot_step(self, step: Any, record: StepRecord, goal: frozenset[Atom]) -> None:
-        excluded: set[Atom] = set()
-        failed_rim: set[str] = set()
-        serious = ""
-        last = ""
-        while record.tries < self.policy.max_tries:
-            record.tries += 1
-            objects = self.robot.perceive() if P.at_table(self.robot.predicates()) else ()
-            state = _one_grasp_each(self.robot.predicates() - excluded)
-            if goal <= state:
+        for round_ in range(1 + RETRY_ROUNDS):
+            why = self._attempt(step, record, goal)
+            if why is None:
                 record.outcome = DONE
                 return
+            if not self.policy.ask_human:
+                record.outcome, record.reason = STOPPED, why
+                return
+            answer = self._ask(record, P.handover_request(step, why), why)
+            if answer == "done":
+                self.robot.assisted(goal, HUMAN_MINUTES)
+                record.outcome, record.reason = HUMAN, why
+                return
+            if answer != "retry" or round_ == RETRY_ROUNDS:
+                record.outcome = STOPPED
+                record.reason = f"the partner answered {answer} to the step the robot could not finish: {why}"
+                return
+
+    def _attempt(self, step: Any, record: StepRecord, goal: frozenset[Atom]) -> str | None:
+        """Plan and run the primitive within the policy's tries; None when the goal holds, else why not."""
+        excluded: set[Atom] = set()
+        #: outcomes the motion primitives run so far made true (the robot cannot report them)
+        achieved: set[Atom] = set()
+        failed_rim: set[str] = set()
+        tries = 0
+        serious = ""
+        last = ""
+        while tries < self.policy.max_tries:
+            tries += 1
+            record.tries += 1
+            objects = self.robot.perceive() if P.at_table(self.robot.predicates()) else ()
+            state = _one_grasp_each(self.robot.predicates() - excluded) | achieved
+            if goal <= state:
+                return None
             try:
-                motions = P.solve(self.planner, state, goal, self.plan)
+                motions = P.solve(self.planner, state, goal, self.objects)
             except PlanError as e:
                 last = f"no motion plan: {e}"
                 self._failure(record, {"status": "plan", "reason": last})
                 if excluded:
                     excluded.clear()  # every grasp position was ruled out: try them again
                 continue
-            if record.tries > 1:
+            if tries > 1:
                 record.replans += 1
             self._emit("plan", record.index, {"try": record.tries, "motions": [P.motion_text(m) for m in motions]})
             failed = False
@@ -154,6 +182,7 @@ class Executor:
                      "minutes": out.minutes, "reason": out.reason, "cause": out.cause},
                 )
                 if out.ok:
+                    achieved |= P.outcomes_of(motion)
                     continue
                 entry = {"status": out.status.value, "operator": operator, "args": list(args), "reason": out.reason,
                          "cause": out.cause, "clock": self.robot.clock(), "step": record.index}
@@ -171,18 +200,13 @@ class Executor:
             if serious:
                 break
             if not failed:
-                if goal <= self.robot.predicates():
-                    record.outcome = DONE
-                    return
+                if goal <= self.robot.predicates() | achieved:
+                    return None
                 last = "the motion primitives ran but the goal does not hold"
                 self._failure(record, {"status": "goal", "reason": last, "clock": self.robot.clock()})
             if failed:
                 self._emit("replan", record.index, {"after": last, "try": record.tries})
-        why = f"serious fault: {serious}" if serious else f"gave up after {record.tries} tries: {last}"
-        if self.policy.ask_human:
-            self._hand_over(step, record, goal, why)
-        else:
-            record.outcome, record.reason = STOPPED, why
+        return f"serious fault: {serious}" if serious else f"gave up after {tries} tries: {last}"
 
     def _parameters(
         self, step: Any, operator: str, args: tuple[str, ...], objects: Sequence[Any], failed_rim: set[str]
@@ -210,20 +234,27 @@ class Executor:
         elif operator == "grasp-rim" and "grasp" in params:
             failed_rim.add(str(params["grasp"]))
 
-    def _hand_over(self, step: Any, record: StepRecord, goal: frozenset[Atom], why: str) -> None:
-        request = {"step": record.index, "action": record.action, "sentence": record.sentence, "why": why,
-                   "clock": self.robot.clock()}
-        answer = P.ask(self.partner, step, why)
-        request["answer"] = answer
-        self.human_requests.append(request)
-        self._emit("human", record.index, {"why": why, "answer": answer})
+    def _user_step(self, step: Any, record: StepRecord) -> None:
+        """A user-interaction state: the partner does the step (asked again on retry)."""
+        why = "the robot has no baking primitive for this step"
+        answer = "retry"
+        for _ in range(1 + RETRY_ROUNDS):
+            answer = self._ask(record, P.user_request(step), why)
+            if answer != "retry":
+                break
         if answer == "done":
-            self.robot.assisted(goal, HUMAN_MINUTES)
-            record.outcome = HUMAN
-            record.reason = why
+            self.robot.assisted(P.human_goal(step), HUMAN_MINUTES)
+            record.outcome, record.reason = HUMAN, why
         else:
             record.outcome = STOPPED
-            record.reason = f"the partner declined ({answer}) the step the robot cannot do: {why}"
+            record.reason = f"the partner answered {answer} to a step the robot cannot do: {record.action}"
+
+    def _ask(self, record: StepRecord, request: str, why: str) -> str:
+        answer = P.ask(self.partner, request)
+        self.human_requests.append({"step": record.index, "action": record.action, "sentence": record.sentence,
+                                    "request": request, "why": why, "answer": answer, "clock": self.robot.clock()})
+        self._emit("human", record.index, {"request": request, "why": why, "answer": answer})
+        return answer
 
     def _failure(self, record: StepRecord, entry: dict[str, Any]) -> None:
         entry.setdefault("clock", self.robot.clock())

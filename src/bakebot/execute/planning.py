@@ -8,10 +8,13 @@ depends on that API in one place.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
+from bakebot.plan.motion import effects
+from bakebot.plan.primitives import PRIMITIVES
+from bakebot.plan.vocabulary import OUTCOMES, Atom, bowl
 from bakebot.robot import names as N
-from bakebot.robot.interface import Atom
 
 
 def steps_of(plan: Any) -> list[Any]:
@@ -32,7 +35,8 @@ def kind_of(step: Any) -> str:
 
 
 def action_text(step: Any) -> str:
-    return str(step.action)
+    label = getattr(step, "label", None)
+    return str(label()) if callable(label) else str(step.action)
 
 
 def sentence_of(step: Any) -> str:
@@ -44,6 +48,8 @@ def goal_of(step: Any) -> frozenset[Atom]:
 
 
 def number_of(step: Any) -> int | float | None:
+    if getattr(step, "action", None) is None:
+        return None
     arg = getattr(step.action, "arg", None)
     return arg if isinstance(arg, int | float) else None
 
@@ -71,13 +77,14 @@ def at_table(predicates: frozenset[Atom]) -> bool:
     return ("base-at", N.TABLE) in predicates
 
 
-def solve(planner: Any, predicates: frozenset[Atom], goal: frozenset[Atom], plan: Any) -> list[Any]:
+def solve(planner: Any, predicates: frozenset[Atom], goal: frozenset[Atom], objects: Mapping[str, str]) -> list[Any]:
     """The motion primitives from ``predicates`` to ``goal``; raises PlanError when there are none."""
-    return list(planner.solve(predicates, goal, objects_of(plan)))
+    return list(planner.solve(predicates, goal, objects))
 
 
-def objects_of(plan: Any) -> Any:
-    return getattr(plan, "objects", None)
+def outcomes_of(motion: Any) -> set[Atom]:
+    """The outcome atoms (``mixed``, ``baked``, ...) a motion primitive makes true when it succeeds."""
+    return {a for a in effects(motion).add if a[0] in OUTCOMES}
 
 
 def motion_parts(motion: Any) -> tuple[str, tuple[str, ...]]:
@@ -89,15 +96,33 @@ def motion_text(motion: Any) -> str:
     return f"{operator}({', '.join(args)})"
 
 
-def ask(partner: Any, step: Any, why: str) -> str:
-    """Ask the partner to do ``step``; the answer as ``done``, ``retry`` or ``abort``.
+def ask(partner: Any, request: str) -> str:
+    """The partner's answer to ``request``: ``done``, ``retry`` or ``abort``."""
+    raw = partner.ask(request)
+    return str(getattr(raw, "value", raw)).lower()
 
-    A ``retry`` (the partner wants to be asked again) is asked again up to three times.
-    """
-    answer = "abort"
-    for _ in range(3):
-        raw = partner.ask(step, why)
-        answer = str(getattr(raw, "value", raw)).lower()
-        if answer != "retry":
-            break
-    return answer
+
+def user_request(step: Any) -> str:
+    """What the robot says at a user-interaction state."""
+    say = str(getattr(step, "say", "") or "")
+    return say or f'I need your help with this step: "{sentence_of(step)}"'
+
+
+def handover_request(step: Any, why: str) -> str:
+    """What the robot says when it hands a step it could not finish to the partner."""
+    return (
+        f"I could not finish {action_text(step)} ({why}). Please do it for me and answer done; "
+        f'retry lets me try again, abort ends the run. The recipe says: "{sentence_of(step)}"'
+    )
+
+
+def human_goal(step: Any) -> frozenset[Atom]:
+    """What the partner's hands make true at a user-interaction state: the own atoms of the
+    primitive of its kitchen action when there is one (a grease the profile lacks greases
+    the pan), nothing otherwise."""
+    action: Any = getattr(step, "action", None)
+    kind = getattr(getattr(action, "kind", None), "value", None)
+    if action is None or kind is None or kind not in PRIMITIVES or kind == "ask-human":
+        return frozenset()
+    bound = PRIMITIVES[kind].bind(bowl(str(action.arg)) if kind == "pour" else None)
+    return bound.target

@@ -64,7 +64,8 @@ def prepare(
     plan: Any = None,
 ) -> Executor:
     """An executor ready to :meth:`~Executor.run` the plan of ``action_plan`` under ``options``."""
-    from bakebot.plan import PyperplanPlanner
+    from bakebot.plan.motion import PyperplanPlanner
+    from bakebot.plan.vocabulary import objects_for
 
     plan = plan if plan is not None else baking_plan(action_plan, options.profile)
     robot = make_robot(action_plan.ingredient_ids, options.faults, options.seed)
@@ -74,6 +75,7 @@ def prepare(
         PyperplanPlanner(),
         partner,
         get_policy(options.recovery),
+        objects_for(action_plan.ingredient_ids),
         observers=observers,
         run_dir=run_dir,
         seed=options.seed,

@@ -59,10 +59,10 @@ class TrialSummary:
 
 def _one(job: tuple[ActionPlan, Any, Any]) -> RunReport:
     from bakebot.execute.session import prepare
-    from bakebot.plan import ScriptedPartner
+    from bakebot.plan import AutoPartner
 
     action_plan, options, plan = job
-    return prepare(action_plan, options, ScriptedPartner(), plan=plan).run()
+    return prepare(action_plan, options, AutoPartner(), plan=plan).run()
 
 
 def run_trials(

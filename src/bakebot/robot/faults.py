@@ -122,11 +122,6 @@ class FaultInjector:
     def clock(self) -> float:
         return self.robot.clock()
 
-    def begin(self) -> None:
-        begin = getattr(self.robot, "begin", None)
-        if begin is not None:
-            begin()
-
     def assisted(self, goal: frozenset[Atom], minutes: float) -> None:
         self.robot.assisted(goal, minutes)
 

@@ -7,13 +7,12 @@ wraps any implementation. The executor only ever talks to this interface:
 * :meth:`Robot.perceive` looks at the table and returns the objects found, merged over
   several views, each with the name the ingredient-resolution mapping gives it;
 * :meth:`Robot.predicates` returns the Boolean planning predicates that hold now, in the
-  vocabulary of the PDDL domain (``bakebot.plan.vocabulary``);
+  vocabulary of the PDDL domain (``bakebot.plan.vocabulary``: its ``OBSERVABLE`` atoms,
+  the static ones included, never the ``OUTCOMES``);
 * :meth:`Robot.execute` runs one motion primitive and says how it went: done, failed with
   a reason (the world may have changed; estimate it again and replan), or a fault that
   ends the run;
 * :meth:`Robot.clock` is the robot's clock in minutes since the run started;
-* :meth:`Robot.begin` marks the start of a baking primitive (outcome predicates such as
-  ``mixed`` hold only inside the primitive that made them);
 * :meth:`Robot.assisted` tells the robot that the human partner did a step, so that it can
   account for it (a real driver waits for the partner and looks again; the simulator
   changes its world as the partner's hands would).
@@ -30,7 +29,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
-Atom = tuple[str, ...]
+from bakebot.plan.vocabulary import Atom
 
 
 class Status(enum.Enum):
@@ -98,7 +97,7 @@ class Robot(Protocol):
         ...
 
     def predicates(self) -> frozenset[Atom]:
-        """The Boolean planning predicates true now, e.g. ``("in", "butter", "mixing-bowl")``."""
+        """The Boolean planning predicates true now, e.g. ``("on-table", "bowl-butter")``."""
         ...
 
     def execute(self, operator: str, args: tuple[str, ...], params: Mapping[str, Any] | None = None) -> Outcome:
@@ -111,11 +110,6 @@ class Robot(Protocol):
 
     def clock(self) -> float:
         """Minutes since the start of the run."""
-        ...
-
-    def begin(self) -> None:
-        """A new baking primitive starts: the outcome predicates of the last one
-        (``mixed``, ``oven-set``, ``baked``, ``waited``) are no longer reported."""
         ...
 
     def assisted(self, goal: frozenset[Atom], minutes: float) -> None:

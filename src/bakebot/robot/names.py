@@ -1,14 +1,21 @@
-"""The object names the simulated robot uses in its predicates, from the plan's vocabulary."""
+"""The object names the simulated robot uses, taken from the plan's vocabulary."""
 
 from __future__ import annotations
 
-ARMS = ("left", "right")
-TABLE = "table"
-OVEN_FRONT = "oven-front"
-OVEN = "oven"
-MIXER = "mixing-bowl"
-PAN = "pan"
-SPATULA = "spatula"
+from bakebot.plan.vocabulary import (
+    ARMS,
+    MIXING_BOWL,
+    OUTCOMES,
+    OVEN,
+    OVEN_FRONT,
+    PAN,
+    SPATULA,
+    TABLE,
+    bowl,
+    ingredient_of,
+)
+
+MIXER = MIXING_BOWL
 _POSITIONS = {"12": "p12", "3": "p3", "6": "p6", "9": "p9"}
 _CLOCKS = {v: k for k, v in _POSITIONS.items()}
 
@@ -21,3 +28,20 @@ def position(clock: str) -> str:
 def clock_of(position_object: str) -> str:
     """The o'clock position of a grasp position object."""
     return _CLOCKS[position_object]
+
+
+__all__ = [
+    "ARMS",
+    "MIXER",
+    "MIXING_BOWL",
+    "OUTCOMES",
+    "OVEN",
+    "OVEN_FRONT",
+    "PAN",
+    "SPATULA",
+    "TABLE",
+    "bowl",
+    "clock_of",
+    "ingredient_of",
+    "position",
+]

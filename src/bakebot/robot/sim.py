@@ -74,11 +74,8 @@ class SimulatedRobot:
     def clock(self) -> float:
         return self.world.clock
 
-    def begin(self) -> None:
-        self.world = W.clear_outcomes(self.world)
-
     def assisted(self, goal: frozenset[Atom], minutes: float) -> None:
-        self.world = W.assist(self.world, goal, self.ingredients, minutes)
+        self.world = W.assist(self.world, goal, minutes)
 
     # --- Disturbable ---------------------------------------------------------------------
     def disturb(self, event: str, minutes: float = 0.0) -> None:

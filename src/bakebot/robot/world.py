@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 from bakebot.robot import names as N
@@ -67,7 +67,7 @@ class World:
     setpoint: float | None = None
     set_at: float = 0.0
     baked_minutes: float = 0.0
-    #: outcomes made inside the current baking primitive (mixed, oven-set, baked, waited)
+    #: what the robot has done that nobody can see (mixed, oven-set, baked, waited); kept, never reported
     outcomes: frozenset[str] = frozenset()
     #: ingredients lost: spilled on the table or scraped onto the floor
     lost: tuple[str, ...] = ()
@@ -75,9 +75,11 @@ class World:
 
     @classmethod
     def initial(cls, ingredients: Sequence[str]) -> World:
-        items = grid_layout(ingredients)
-        contents = tuple((i, (i,)) for i in ingredients) + ((MIXING_BOWL, ()), (PAN, ()))
-        return cls(items=items, contents=contents, bowls=tuple((i, "table") for i in ingredients))
+        """Every ingredient in its bowl (named ``bowl-<id>``) on the grid, all else empty and home."""
+        bowls = [N.bowl(i) for i in ingredients]
+        items = grid_layout(bowls)
+        contents = tuple((N.bowl(i), (i,)) for i in ingredients) + ((MIXING_BOWL, ()), (PAN, ()))
+        return cls(items=items, contents=contents, bowls=tuple((b, "table") for b in bowls))
 
     # --- reading ---------------------------------------------------------------------
     def holding(self, arm: str) -> tuple[str, str] | None:
@@ -179,9 +181,11 @@ class World:
 def predicates(world: World, perceived: Iterable[DetectedObject] = ()) -> frozenset[Atom]:
     """The Boolean planning predicates that hold in ``world``.
 
-    ``reachable`` comes from the robot's belief: the grasp positions that look free on the
-    objects as last perceived (true positions are only used by the physics). Static facts
-    about places (``is-table``, ``faces-oven``) are included.
+    The outcomes (``mixed``, ``oven-set``, ``baked``, ``waited``) are never reported, as
+    the vocabulary says: the batter's mixing is open loop. ``reachable`` comes from the
+    robot's belief: the grasp positions that look free on the objects as last perceived
+    (true positions are only used by the physics). Static facts about places
+    (``is-table``, ``faces-oven``) are included.
     """
     atoms: set[Atom] = {("is-table", N.TABLE), ("faces-oven", N.OVEN_FRONT, N.OVEN), ("base-at", world.base)}
     for arm in N.ARMS:
@@ -241,9 +245,6 @@ def predicates(world: World, perceived: Iterable[DetectedObject] = ()) -> frozen
         atoms.add(("handle-located", N.OVEN))
     if world.setpoint is not None:
         atoms.add(("oven-hot", N.OVEN))
-    for outcome in world.outcomes:
-        atoms.add((outcome, N.PAN) if outcome == "baked" else (outcome,) if outcome == "waited" else
-                  (outcome, N.MIXER if outcome == "mixed" else N.OVEN))
     return frozenset(atoms)
 
 
@@ -572,16 +573,17 @@ def _neutral(world: World) -> World:
     return replace(world, hands=(), spatula="table", mixer="table", mixer_tipped=False, tipped=frozenset())
 
 
-def assist(world: World, goal: Iterable[Atom], recipe_bowls: Sequence[str], minutes: float) -> World:
+def assist(world: World, goal: Iterable[Atom], minutes: float) -> World:
     """The world after the human partner made ``goal`` true (bringing a fresh measure of an
     ingredient that was lost), the robot's hands set back to neutral."""
     world = _neutral(replace(world, clock=round(world.clock + minutes, 3)))
     for atom in goal:
         name = atom[0]
-        if name in ("poured", "discarded") and atom[1] in recipe_bowls:
+        if name in ("poured", "discarded") and atom[1] in dict(world.bowls):
             bowl = atom[1]
-            if bowl not in world.content(MIXING_BOWL):
-                world = world.with_content(MIXING_BOWL, world.content(MIXING_BOWL) + (bowl,))
+            ingredient = N.ingredient_of(bowl)
+            if ingredient not in world.content(MIXING_BOWL):
+                world = world.with_content(MIXING_BOWL, world.content(MIXING_BOWL) + (ingredient,))
             world = replace(world.with_bowl(bowl, "discarded").with_content(bowl, ()), poured=world.poured | {bowl})
         elif name == "mixed":
             world = replace(world, outcomes=world.outcomes | {"mixed"})
@@ -589,7 +591,8 @@ def assist(world: World, goal: Iterable[Atom], recipe_bowls: Sequence[str], minu
             world = world.with_content(PAN, world.content(PAN) + world.content(MIXING_BOWL)).with_content(
                 MIXING_BOWL, ())
         elif name == "nonempty" and atom[1] == N.PAN and not world.content(PAN):
-            world = world.with_content(PAN, tuple(b for b in recipe_bowls if b in world.poured) or ("batter",))
+            poured = tuple(N.ingredient_of(b) for b, _ in world.bowls if b in world.poured)
+            world = world.with_content(PAN, poured or ("batter",))
         elif name in ("oven-set", "oven-hot") and world.setpoint is None:
             world = replace(world, setpoint=350.0, set_at=world.clock, outcomes=world.outcomes | {"oven-set"})
         elif name == "baked":
@@ -611,13 +614,8 @@ def assist(world: World, goal: Iterable[Atom], recipe_bowls: Sequence[str], minu
     return world
 
 
-def clear_outcomes(world: World) -> World:
-    """The world at the start of a baking primitive: outcomes of the last one forgotten."""
-    return replace(world, outcomes=frozenset())
-
-
 def distance(a: Placement, b: Placement) -> float:
     return math.hypot(a.x - b.x, a.y - b.y)
 
 
-__all__ = ["Durations", "World", "assist", "clear_outcomes", "disturb", "predicates", "transition", "field"]
+__all__ = ["Durations", "World", "assist", "disturb", "predicates", "transition"]
