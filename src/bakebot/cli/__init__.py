@@ -23,11 +23,10 @@ app = typer.Typer(
 
 def _register() -> None:
     # Imported here so that each module adds its commands to ``app``.
-    from bakebot.cli import corpus as _corpus
-    from bakebot.cli import demo as _demo
+    import importlib
 
-    for module in (_corpus, _demo, __import__("bakebot.cli.read", fromlist=["register"]), __import__("bakebot.cli.run", fromlist=["register"])):  # noqa: E501
-        module.register(app)
+    for name in ("corpus", "read", "language", "run", "demo"):
+        importlib.import_module(f"bakebot.cli.{name}").register(app)
 
 
 _register()

@@ -187,20 +187,45 @@ def actions(
     """
     temps = tuple(dict.fromkeys(temperatures))
     mins = tuple(dict.fromkeys(minutes))
-    for kind in Kind:
-        if not space.allows(kind) or kind in LEGACY_KINDS:
-            continue
-        if kind is Kind.POUR:
-            candidates: tuple[Action, ...] = tuple(Action(kind, i) for i in state.unused)
-        elif kind is Kind.PREHEAT:
-            candidates = (Action(kind), *(Action(kind, t) for t in temps))
-        elif kind in (Kind.BAKE, Kind.WAIT):
-            candidates = (Action(kind), *(Action(kind, m) for m in mins))
-        else:
-            candidates = (Action(kind),)
-        for a in candidates:
-            if check(state, a, space) is None:
-                yield a
+    return iter(_allowed(state, space, temps, mins))
+
+
+_SIMPLE = {k: Action(k) for k in Kind}
+
+
+def _allowed(
+    state: KitchenState, space: ActionSpace, temps: tuple[int, ...], mins: tuple[int, ...]
+) -> list[Action]:
+    # The same rules as check(), decided once per state rather than once per action.
+    kinds = space.kinds
+    out: list[Action] = []
+    if Kind.POUR in kinds:
+        out += [Action(Kind.POUR, i) for i in state.unused]
+    if state.bowl:
+        if Kind.MIX in kinds:
+            out.append(_SIMPLE[Kind.MIX])
+    if Kind.SCRAPE in kinds and (state.bowl or not space.scrape_needs_bowl):
+        out.append(_SIMPLE[Kind.SCRAPE])
+    oven_free = not state.oven
+    if Kind.PREHEAT in kinds and oven_free:
+        out.append(_SIMPLE[Kind.PREHEAT])
+        out += [Action(Kind.PREHEAT, t) for t in temps]
+    if (
+        Kind.BAKE in kinds
+        and oven_free
+        and (state.preheated or not space.bake_needs_preheat)
+        and (state.pan or not space.bake_needs_pan)
+    ):
+        out.append(_SIMPLE[Kind.BAKE])
+        out += [Action(Kind.BAKE, m) for m in mins]
+    if Kind.GREASE in kinds and (not state.pan or not space.grease_needs_empty_pan):
+        out.append(_SIMPLE[Kind.GREASE])
+    if Kind.WAIT in kinds:
+        out.append(_SIMPLE[Kind.WAIT])
+        out += [Action(Kind.WAIT, m) for m in mins]
+    if Kind.HUMAN in kinds:
+        out.append(_SIMPLE[Kind.HUMAN])
+    return out
 
 
 def run(

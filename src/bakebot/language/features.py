@@ -19,16 +19,19 @@ are cached per sentence and the search costs dictionary look-ups.
 
 from __future__ import annotations
 
-from collections.abc import Hashable
 from dataclasses import dataclass, field
+from typing import Any
 
 from bakebot.kitchen import Action, Kind, KitchenState
-from bakebot.language.lexicon import CATEGORIES, CUES, LINE_WORDS, MIX_WORDS, STOPWORDS
-from bakebot.language.mentions import NONE, IngredientWords, Mention, find_mentions
+from bakebot.language.lexicon import CATEGORIES, CUES, LINE_WORDS, MIX_WORDS, STOPWORDS, WORD_CLASSES
+from bakebot.language.mentions import NONE, IngredientWords, Mention, covered_positions, find_mentions
 from bakebot.language.numbers import NumberMention, temperatures, times
 from bakebot.language.text import tokenize
 
 FEATURE_SETS = ("paper", "full")
+
+#: what a step's (or a stop's) features depend on, besides the sentence
+Key = tuple[Any, ...]
 
 
 @dataclass(frozen=True, slots=True)
@@ -36,25 +39,31 @@ class SeqContext:
     """What the features need of the sequence so far within one sentence."""
 
     prev: str = "^"
-    seen: frozenset[str] = frozenset()  # kinds, and actions with arguments, already in the sequence
+    seen: frozenset[Kind | Action] = frozenset()  # kinds, and actions, already in the sequence
     pours_since_mix: int = 0
     n_mix: int = 0
     anchor: int = -1  # text position of the last anchored action
     list_index: int = -1  # list position of the last unmentioned pour
     numbers_used: frozenset[int] = frozenset()
     length: int = 0
+    anchors_used: frozenset[int] = frozenset()
+    n_wait: int = 0
+    n_human: int = 0
 
     def after(self, action: Action, anchor: int | None, list_index: int | None, number: int | None) -> SeqContext:
         kind = action.kind
         return SeqContext(
             prev=kind.value,
-            seen=self.seen | {kind.value, str(action)},
+            seen=self.seen | {kind, action},
             pours_since_mix=0 if kind is Kind.MIX else self.pours_since_mix + (kind is Kind.POUR),
             n_mix=self.n_mix + (kind is Kind.MIX),
             anchor=self.anchor if anchor is None else anchor,
             list_index=self.list_index if list_index is None else list_index,
             numbers_used=self.numbers_used | ({number} if number is not None else set()),
             length=self.length + 1,
+            anchors_used=self.anchors_used | ({anchor} if anchor is not None and kind is Kind.POUR else set()),
+            n_wait=self.n_wait + (kind is Kind.WAIT),
+            n_human=self.n_human + (kind is Kind.HUMAN),
         )
 
 
@@ -76,8 +85,14 @@ class SentenceFeatures:
     cues: tuple[str, ...] = field(init=False)
     list_pos: dict[str, int] = field(init=False)
     words: dict[str, IngredientWords] = field(init=False)
+    twins: dict[str, tuple[str, ...]] = field(init=False)
+    classes: tuple[str, ...] = field(init=False)
+    mentioned: list[tuple[int, str]] = field(init=False)
+    n_mixwords: int = field(init=False)
+    n_waitwords: int = field(init=False)
     _num_ctx: dict[int, tuple[str, ...]] = field(init=False)
-    _cache: dict[Hashable, tuple[str, ...]] = field(init=False)
+    _cache: dict[Key, tuple[str, ...]] = field(init=False)
+    _stop_cache: dict[Key, tuple[str, ...]] = field(init=False)
 
     def __post_init__(self) -> None:
         if self.feature_set not in FEATURE_SETS:
@@ -92,12 +107,24 @@ class SentenceFeatures:
         self.cues = tuple(c for c, (need, _) in CUES.items() if present & need)
         self.list_pos = {w.id: n for n, w in enumerate(self.ingredients)}
         self.words = {w.id: w for w in self.ingredients}
-        self.n_mixwords = sum(s in MIX_WORDS for s in stems)
+        self.twins = {
+            w.id: tuple(o.id for o in self.ingredients if o.id != w.id and o.id_stems == w.id_stems)
+            for w in self.ingredients
+        }
+        covered = covered_positions(tokens, self.ingredients)
+        self.n_mixwords = sum(s in MIX_WORDS for i, s in enumerate(stems) if i not in covered)
+        free = {s for i, s in enumerate(stems) if i not in covered}
+        self.classes = tuple(c for c, words in WORD_CLASSES.items() if free & words)
+        self.n_waitwords = sum(s in WORD_CLASSES["wait"] for s in stems)
+        self.mentioned = sorted(
+            (m.position, iid) for iid, m in self.mentions.items() if m.kind != NONE and m.position is not None
+        )
         self._num_ctx = {}
         for m in (*self.temps, *self.times):
             before = [s for s in stems[max(0, m.word_index - 5) : m.word_index] if s not in STOPWORDS and s.isalpha()]
             self._num_ctx[m.word_index] = tuple(before[-3:])
         self._cache = {}
+        self._stop_cache = {}
 
     @property
     def paper(self) -> bool:
@@ -131,25 +158,33 @@ class SentenceFeatures:
 
     # -- steps ----------------------------------------------------------------------------
 
-    def step_key(self, state: KitchenState, action: Action, ctx: SeqContext) -> Hashable:
+    def step_key(self, state: KitchenState, action: Action, ctx: SeqContext) -> Key:
         kind = action.kind
-        first = kind.value not in ctx.seen
+        first = kind not in ctx.seen
         if self.paper:
-            return (action, first, str(action) not in ctx.seen)
+            return (action, first, action not in ctx.seen)
         anchor, list_index, number = self.anchors(action)
         order = "na"
         if anchor is not None and ctx.anchor >= 0:
             order = "inc" if anchor >= ctx.anchor else "dec"
         elif list_index is not None and ctx.list_index >= 0:
             order = "linc" if list_index > ctx.list_index else "ldec"
-        extra: tuple[Hashable, ...] = ()
+        extra: tuple[Any, ...] = ()
         if kind is Kind.POUR:
-            iid = str(action.arg)
-            w = self.words.get(iid)
-            twin = w is not None and any(
-                self.words[u].id_stems == w.id_stems for u in state.used if u in self.words
+            twins = self.twins.get(str(action.arg), ())
+            skipped = 0
+            if anchor is not None:
+                low = ctx.anchor
+                skipped = sum(1 for p, i in self.mentioned if low < p < anchor and i in state.unused)
+            extra = (
+                bool(twins) and any(t not in state.unused for t in twins),
+                min(skipped, 2),
+                anchor is not None and anchor in ctx.anchors_used,
             )
-            extra = (twin,)
+        elif kind is Kind.WAIT:
+            extra = (min(ctx.n_wait, 2),)
+        elif kind is Kind.HUMAN:
+            extra = (min(ctx.n_human, 2),)
         elif kind is Kind.PREHEAT:
             extra = (state.preheated, state.preheated and state.oven_temp == action.arg)
         elif kind is Kind.BAKE:
@@ -161,15 +196,15 @@ class SentenceFeatures:
         used = number in ctx.numbers_used if number is not None else None
         return (action, first, ctx.prev, order, used, min(ctx.length, 3), extra)
 
-    def step_features(self, key: Hashable) -> tuple[str, ...]:
+    def step_features(self, key: Key) -> tuple[str, ...]:
         cached = self._cache.get(key)
         if cached is None:
             cached = self._paper_step(key) if self.paper else self._full_step(key)
             self._cache[key] = cached
         return cached
 
-    def _paper_step(self, key: Hashable) -> tuple[str, ...]:
-        action, first_kind, first_action = key  # type: ignore[misc]
+    def _paper_step(self, key: Key) -> tuple[str, ...]:
+        action, first_kind, first_action = key
         out: list[str] = []
         if first_kind:
             out += [f"{action.kind.value}|w={w}" for w in self.bow]
@@ -177,17 +212,26 @@ class SentenceFeatures:
             out += [f"{action}|w={w}" for w in self.bow]
         return tuple(out)
 
-    def _full_step(self, key: Hashable) -> tuple[str, ...]:
-        action, first, prev, order, used, length, extra = key  # type: ignore[misc]
+    def _full_step(self, key: Key) -> tuple[str, ...]:
+        action, first, prev, order, used, length, extra = key
         k = action.kind.value
         out = [f"{k}|bias", f"{k}|prev={prev}", f"{k}|first={first}", f"{k}|len={length}"]
         if first:
             out += [f"{k}|w={w}" for w in self.bow]
+            out += [f"{k}|cls={c}" for c in self.classes]
         if order != "na":
             out.append(f"{k}|ord={order}")
             out.append(f"{k}|ord={order}|prev={prev}")
         if action.kind is Kind.POUR:
-            out += self._pour(str(action.arg), prev, order, extra[0])
+            twin, skipped, samepos = extra
+            out += self._pour(str(action.arg), prev, order, twin)
+            out += [f"pour|skip={skipped}", f"pour|skip={skipped}|ord={order}", f"pour|samepos={samepos}"]
+        elif action.kind is Kind.WAIT:
+            out.append(f"wait|nth={extra[0]}|nw={_bucket(self.n_waitwords, 3)}|num={action.arg is not None}")
+            out += self._numbered(action, used, ())
+        elif action.kind is Kind.HUMAN:
+            out.append(f"human|nth={extra[0]}")
+            out += [f"human|prev={prev}|cls={c}" for c in self.classes]
         elif action.kind in (Kind.PREHEAT, Kind.BAKE, Kind.WAIT):
             out += self._numbered(action, used, extra)
         elif action.kind in (Kind.MIX, Kind.SCRAPE):
@@ -197,8 +241,6 @@ class SentenceFeatures:
                     f"{k}|since={since}|mw={mw}"]
         elif action.kind is Kind.GREASE:
             out.append(f"grease|greased={extra[0]}")
-        elif action.kind is Kind.HUMAN:
-            out += [f"human|prev={prev}|w={w}" for w in self.bow] if prev in ("^", "pour") else []
         return tuple(out)
 
     def _pour(self, iid: str, prev: str, order: str, twin: bool) -> list[str]:
@@ -227,7 +269,7 @@ class SentenceFeatures:
             out.append(f"pour|head={w.head}|m={mk}")
         return out
 
-    def _numbered(self, action: Action, used: bool | None, extra: tuple[Hashable, ...]) -> list[str]:
+    def _numbered(self, action: Action, used: bool | None, extra: tuple[Any, ...]) -> list[str]:
         k = action.kind.value
         num = self._number(action)
         pool = self.temps if action.kind is Kind.PREHEAT else self.times
@@ -249,28 +291,46 @@ class SentenceFeatures:
 
     # -- stopping -------------------------------------------------------------------------
 
-    def stop_features(self, state: KitchenState, ctx: SeqContext) -> tuple[str, ...]:
+    def stop_key(self, state: KitchenState, ctx: SeqContext) -> Key | None:
         if self.paper:
+            return None
+        times_used = any(m.word_index in ctx.numbers_used for m in self.times)
+        temps_used = any(m.word_index in ctx.numbers_used for m in self.temps)
+        return (state.unused, ctx.prev, min(ctx.length, 6), times_used, temps_used, bool(state.bowl), state.mixed,
+                state.preheated)
+
+    def stop_features(self, state: KitchenState, ctx: SeqContext) -> tuple[str, ...]:
+        return self.stop_features_for(self.stop_key(state, ctx))
+
+    def stop_features_for(self, key: Key | None) -> tuple[str, ...]:
+        if key is None:
             return ()
-        out = [f"stop|prev={ctx.prev}", f"stop|len={_bucket(ctx.length, 6)}"]
-        if ctx.length == 0:
+        cached = self._stop_cache.get(key)
+        if cached is not None:
+            return cached
+        unused, prev, length, times_used, temps_used, bowl, mixed, preheated = key
+        out = [f"stop|prev={prev}", f"stop|len={length}"]
+        if length == 0:
             out += [f"empty|w={w}" for w in self.bow]
-        for iid in state.unused:
+            out += [f"empty|cls={c}" for c in self.classes]
+        for iid in unused:
             m = self.mentions.get(iid)
             if m is None or m.kind == NONE:
                 continue
             out += [f"stop|left|m={m.kind}|sh={m.shadowed}|exc={m.after_except}", f"stop|left|m={m.kind}|pre={m.pre}"]
-        unused_cats = {c for iid in state.unused if iid in self.words for c in self.words[iid].categories}
+        unused_cats = {c for iid in unused if iid in self.words for c in self.words[iid].categories}
         for c in self.cues:
             target = CUES[c][1]
-            if (target is None and state.unused) or (target is not None and target in unused_cats):
+            if (target is None and unused) or (target is not None and target in unused_cats):
                 out.append(f"stop|leftcue={c}")
-        if self.times and not any(m.word_index in ctx.numbers_used for m in self.times):
+        if self.times and not times_used:
             out.append("stop|time_unused")
-        if self.temps and not any(m.word_index in ctx.numbers_used for m in self.temps):
-            out.append(f"stop|temp_unused|heated={state.preheated}")
-        out.append(f"stop|bowl={bool(state.bowl)}|mixed={state.mixed}|mw={min(self.n_mixwords, 2)}")
-        return tuple(out)
+        if self.temps and not temps_used:
+            out.append(f"stop|temp_unused|heated={preheated}")
+        out.append(f"stop|bowl={bowl}|mixed={mixed}|mw={min(self.n_mixwords, 2)}")
+        result = tuple(out)
+        self._stop_cache[key] = result
+        return result
 
 
 _CUE_WORDS = frozenset(w for need, _ in CUES.values() for w in need)

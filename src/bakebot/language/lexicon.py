@@ -68,6 +68,28 @@ LINE_WORDS = _stems(
     "frosting glaze icing filling crust reserved plus extra"
 )
 
+#: word classes of the annotation rules (ANNOTATION.md rules 7-12), each one feature class
+WORD_CLASSES: dict[str, frozenset[str]] = {
+    "uncovered": _stems(
+        "chop chopped slice sliced crack melt melted microwave stove saucepan skillet heat boil simmer knead roll "
+        "rolling cut cutter frost frosting ice icing glaze drizzle sprinkle garnish refrigerate refrigerator chill "
+        "freeze freezer cover wrap flip invert remove rack toothpick test dice mince grate zest peel core drain "
+        "toast pipe brush dip dust sift cube shred whip divide shape flatten unmold"
+    ),
+    "inert": _stems(
+        "serve serving enjoy store storing airtight makes yields yield keep note tip optional recommend like "
+        "prefer want love leftovers stored servings"
+    ),
+    "wait": _stems("cool cooled cooling stand rest set sit sitting minutes completely"),
+    "pan": _stems("pan sheet tray dish tin mold ramekin skillet plate platter cups liners parchment paper foil"),
+    "greasing": _stems("grease greased spray sprayed line lined butter oil parchment"),
+    "placing": _stems(
+        "pour spread press drop spoon place transfer scoop shape form arrange layer portion fill put top"
+    ),
+    "oven": _stems("oven bake baked baking preheat preheated degrees"),
+    "negation": _stems("not don't never avoid ungreased"),
+}
+
 STOPWORDS = _stems("the a an of to and in into with for on at it them until or then is be your you")
 
 

@@ -80,16 +80,27 @@ def _matches(words: IngredientWords, stems: list[str]) -> list[tuple[int, int, i
     return out
 
 
+def covered_positions(tokens: tuple[Token, ...], ingredients: list[IngredientWords]) -> frozenset[int]:
+    """Word positions inside a full or head-noun mention of some ingredient ("heavy cream")."""
+    stems = [t.stem for t in tokens]
+    out: set[int] = set()
+    for w in ingredients:
+        for pos, length, strength in _matches(w, stems):
+            if strength >= _STRENGTH[HEAD]:
+                out.update(range(pos, pos + length))
+    return frozenset(out)
+
+
 def find_mentions(tokens: tuple[Token, ...], ingredients: list[IngredientWords]) -> dict[str, Mention]:
     stems = [t.stem for t in tokens]
-    owner: dict[int, int] = {}  # token position -> strongest strength claiming it
+    owner: dict[int, float] = {}  # token position -> strongest strength claiming it
     found: dict[str, list[tuple[int, int, int]]] = {}
     for w in ingredients:
         ms = _matches(w, stems)
         found[w.id] = ms
         for pos, length, strength in ms:
             for p in range(pos, pos + length):
-                owner[p] = max(owner.get(p, 0), strength + (length - 1) * 0.1)  # type: ignore[call-overload]
+                owner[p] = max(owner.get(p, 0.0), strength + (length - 1) * 0.1)
     except_at = next((i for i, s in enumerate(stems) if s in ("except", "but", "reserv")), None)
     out: dict[str, Mention] = {}
     for w in ingredients:
@@ -110,5 +121,7 @@ def find_mentions(tokens: tuple[Token, ...], ingredients: list[IngredientWords])
     return out
 
 
-__all__ = ["CATEGORIES", "FULL", "HEAD", "LINE", "MODIFIER", "NONE", "IngredientWords", "Mention", "find_mentions",
-           "ingredient_words"]
+__all__ = [
+    "CATEGORIES", "FULL", "HEAD", "LINE", "MODIFIER", "NONE", "IngredientWords", "Mention", "covered_positions",
+    "find_mentions", "ingredient_words",
+]

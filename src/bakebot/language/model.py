@@ -18,7 +18,7 @@ import math
 import os
 import tempfile
 from collections.abc import Iterable, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -29,7 +29,7 @@ import scipy.sparse
 from bakebot import __version__
 from bakebot.corpus import CorpusRecipe
 from bakebot.errors import ModelError, PreconditionError
-from bakebot.kitchen import Action, ActionSpace, KitchenState, apply
+from bakebot.kitchen import EXTENDED, Action, ActionSpace, KitchenState, apply
 from bakebot.kitchen.state import SPACES, _transition
 from bakebot.language.features import FEATURE_SETS, SentenceFeatures, SeqContext
 from bakebot.language.mentions import IngredientWords, ingredient_words
@@ -49,7 +49,9 @@ class Example:
     final: KitchenState
 
 
-def sequence_features(sf: SentenceFeatures, start: KitchenState, acts: Sequence[Action], space: ActionSpace) -> list[str]:
+def sequence_features(
+    sf: SentenceFeatures, start: KitchenState, acts: Sequence[Action], space: ActionSpace
+) -> list[str]:
     """The features of a whole candidate sequence (the sum of its steps and its stop)."""
     out: list[str] = []
     state, ctx = start, SeqContext()
@@ -103,9 +105,11 @@ class Grounder:
     l2: float = 1.0
     rounds: int = 3
     negatives: int = 30
+    margin: float = 12.0
     random_state: int = 0
     weights_: dict[str, float] = field(default_factory=dict, repr=False)
     training_: dict[str, Any] = field(default_factory=dict, repr=False)
+    space_: ActionSpace = field(default=EXTENDED, repr=False)
 
     def __post_init__(self) -> None:
         if self.feature_set not in FEATURE_SETS:
@@ -121,7 +125,7 @@ class Grounder:
     def config(self) -> dict[str, Any]:
         return {k: getattr(self, k) for k in (
             "feature_set", "beam_width", "depth", "max_depth", "recipe_beam", "l2", "rounds", "negatives",
-            "random_state")}
+            "margin", "random_state")}
 
     def depth_for(self, state: KitchenState) -> int:
         if self.feature_set == "paper":
@@ -150,9 +154,14 @@ class Grounder:
         return out
 
     def fit(self, recipes: Sequence[CorpusRecipe]) -> Grounder:
+        spaces = {r.space.name for r in recipes if r.labelled}
+        if len(spaces) > 1:
+            raise ModelError(f"the recipes are labelled in different action spaces ({', '.join(sorted(spaces))}); "
+                             "train on one corpus language at a time")
         examples = self.examples(recipes)
         if not examples:
             raise ModelError("no labelled sentences to train on")
+        self.space_ = examples[0].space
         rng = np.random.default_rng(self.random_state)
         order = rng.permutation(len(examples))
         examples = [examples[i] for i in order]
@@ -226,22 +235,28 @@ class Grounder:
             raise ModelError("the model is not trained: call fit() or load a model file")
 
     def predict_sentence(
-        self, text: str, ingredients: Sequence[tuple[str, str]], state: KitchenState, space: ActionSpace
+        self, text: str, ingredients: Sequence[tuple[str, str]], state: KitchenState, space: ActionSpace | None = None
     ) -> list[Candidate]:
         """Candidate action sequences for one sentence from ``state``, best first."""
         self._check_fitted()
+        space = space or self.space_
         sf = self.sentence_features(text, recipe_words(ingredients))
-        return search_sentence(sf, state, space, ScoreCache(sf, self.weights_), self.beam_width, self.depth_for(state))
+        return search_sentence(
+            sf, state, space, ScoreCache(sf, self.weights_), self.beam_width, self.depth_for(state), self.margin
+        )
 
     def predict(
-        self, sentences: Sequence[str], ingredients: Sequence[tuple[str, str]], space: ActionSpace
+        self, sentences: Sequence[str], ingredients: Sequence[tuple[str, str]], space: ActionSpace | None = None
     ) -> RecipePath:
         """The best action sequence for a whole recipe, jointly over its sentences."""
         self._check_fitted()
+        space = space or self.space_
         words = recipe_words(ingredients)
         sfs = [self.sentence_features(t, words) for t in sentences]
         start = KitchenState.initial(i for i, _ in ingredients)
-        return search_recipe(sfs, start, space, self.weights_, self.beam_width, self.depth_for, self.recipe_beam)
+        return search_recipe(
+            sfs, start, space, self.weights_, self.beam_width, self.depth_for, self.recipe_beam, self.margin
+        )
 
     # -- files ----------------------------------------------------------------------------
 
@@ -252,6 +267,7 @@ class Grounder:
             "code_hash": code_hash(),
             "data_hash": data_hash,
             "config": self.config(),
+            "space": self.space_.name,
             "training": self.training_,
             "weights": {k: round(v, 6) for k, v in sorted(self.weights_.items()) if abs(v) >= 1e-6},
         }
@@ -275,6 +291,10 @@ class Grounder:
         except TypeError as e:
             raise ModelError(f"{p}: bad config in model file: {e}") from None
         model.weights_ = {str(k): float(v) for k, v in data["weights"].items()}
+        space = data.get("space", EXTENDED.name)
+        if space not in SPACES:
+            raise ModelError(f"{p}: unknown action space {space!r}; expected one of {', '.join(SPACES)}")
+        model.space_ = SPACES[space]
         model.training_ = dict(data.get("training") or {}) or {"loaded": str(p)}
         model.training_["data_hash"] = data.get("data_hash")
         model.training_["code_hash"] = data.get("code_hash")

@@ -10,6 +10,7 @@ sentences' log-probabilities (equation 1 of the paper).
 
 from __future__ import annotations
 
+import heapq
 import math
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass
@@ -36,6 +37,7 @@ class ScoreCache:
         self.sf = sf
         self.weights = weights
         self._steps: dict[Hashable, float] = {}
+        self._stops: dict[Hashable, float] = {}
 
     def _sum(self, feats: tuple[str, ...]) -> float:
         w = self.weights
@@ -50,7 +52,12 @@ class ScoreCache:
         return s
 
     def stop(self, state: KitchenState, ctx: SeqContext) -> float:
-        return self._sum(self.sf.stop_features(state, ctx))
+        key = self.sf.stop_key(state, ctx)
+        s = self._stops.get(key)
+        if s is None:
+            s = self._sum(self.sf.stop_features_for(key))
+            self._stops[key] = s
+        return s
 
 
 def search_sentence(
@@ -60,33 +67,49 @@ def search_sentence(
     cache: ScoreCache,
     beam: int = 10,
     depth: int = 7,
+    margin: float = math.inf,
 ) -> list[Candidate]:
-    """Candidates for one sentence, best first, with probabilities normalised over them."""
+    """Candidates for one sentence, best first, with probabilities normalised over them.
+
+    Each depth scores every allowed extension of the frontier (a cached look-up) and
+    builds next states only for the ``beam`` best; ties keep the order of generation, so
+    the search is deterministic. With a finite ``margin`` the search stops early once the
+    best partial sequence scores ``margin`` below the best finished one (a heuristic cut:
+    later steps could in principle still gain).
+    """
     temps = sf.temperature_values()
     mins = sf.minute_values()
     Item = tuple[float, tuple[Action, ...], KitchenState, SeqContext]
     frontier: list[Item] = [(0.0, (), start, SeqContext())]
     done: dict[tuple[Action, ...], Candidate] = {}
+    best_done = -math.inf
     for d in range(depth + 1):
-        nxt: list[Item] = []
-        for score, acts, state, ctx in frontier:
-            total = score + cache.stop(state, ctx)
+        scored: list[tuple[float, int, Action]] = []
+        if frontier[0][0] < best_done - margin:
+            break  # no partial sequence is within reach of the best finished one
+        for n, (score, acts, state, ctx) in enumerate(frontier):
             if acts not in done:
+                total = score + cache.stop(state, ctx)
                 done[acts] = Candidate(acts, total, state)
+                best_done = max(best_done, total)
             if d == depth:
                 continue
             for a in actions(state, space, temps, mins):
-                anchor, list_index, number = sf.anchors(a)
-                s = score + cache.step(state, a, ctx)
-                nxt.append((s, (*acts, a), _transition(state, a, space), ctx.after(a, anchor, list_index, number)))
-        if not nxt:
+                scored.append((score + cache.step(state, a, ctx), n, a))
+        if not scored:
             break
-        nxt.sort(key=lambda it: (-it[0], len(it[1]), tuple(str(a) for a in it[1])))
-        frontier = nxt[:beam]
-    cands = sorted(done.values(), key=lambda c: (-c.score, len(c.actions), tuple(str(a) for a in c.actions)))
-    top = max(c.score for c in cands)
-    z = sum(math.exp(c.score - top) for c in cands)
-    return [Candidate(c.actions, c.score, c.state, math.exp(c.score - top) / z) for c in cands]
+        best = heapq.nlargest(beam, scored, key=lambda t: t[0])  # stable: ties keep generation order
+        nxt: list[Item] = []
+        for s, n, a in best:
+            _, acts, state, ctx = frontier[n]
+            anchor, list_index, number = sf.anchors(a)
+            nxt.append((s, (*acts, a), _transition(state, a, space), ctx.after(a, anchor, list_index, number)))
+        frontier = nxt
+    cands = sorted(done.values(), key=lambda c: -c.score)
+    top = cands[0].score
+    weights = [math.exp(c.score - top) for c in cands]
+    z = sum(weights)
+    return [Candidate(c.actions, c.score, c.state, w / z) for c, w in zip(cands, weights, strict=True)]
 
 
 @dataclass(frozen=True, slots=True)
@@ -107,6 +130,7 @@ def search_recipe(
     beam: int = 10,
     depth_for: Callable[[KitchenState], int] = lambda s: 7,
     recipe_beam: int = 5,
+    margin: float = math.inf,
 ) -> RecipePath:
     """The best joint sequence over a recipe's sentences."""
     caches = [ScoreCache(sf, weights) for sf in sentences]
@@ -118,12 +142,12 @@ def search_recipe(
             key = (i, path.state)
             cands = memo.get(key)
             if cands is None:
-                cands = search_sentence(sf, path.state, space, caches[i], beam, depth_for(path.state))
+                cands = search_sentence(sf, path.state, space, caches[i], beam, depth_for(path.state), margin)
                 memo[key] = cands
             for c in cands[:recipe_beam]:
                 steps = (*path.steps, c.actions)
                 lp = path.logp + math.log(max(c.p, 1e-300))
                 if steps not in grown or grown[steps].logp < lp:
                     grown[steps] = RecipePath(steps, (*path.probs, c.p), lp, c.state)
-        paths = sorted(grown.values(), key=lambda p: (-p.logp, tuple(str(a) for s in p.steps for a in s)))[:recipe_beam]
+        paths = sorted(grown.values(), key=lambda p: -p.logp)[:recipe_beam]
     return paths[0]

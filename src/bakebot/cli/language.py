@@ -1,0 +1,211 @@
+"""``bakebot train``, ``parse``, ``evaluate`` and ``bench``: the language model's commands."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from bakebot.corpus import CorpusRecipe, default_corpus, load_corpus
+from bakebot.errors import BakebotError, CorpusError
+from bakebot.kitchen import format_actions
+from bakebot.language import Grounder, data_hash, load_model
+
+LOW_P = 0.5
+
+
+def register(app: typer.Typer) -> None:
+    app.command("train")(train_cmd)
+    app.command("parse")(parse_cmd)
+    app.command("evaluate")(evaluate_cmd)
+    app.command("bench")(bench_cmd)
+
+
+def _load(dirs: list[Path]) -> list[CorpusRecipe]:
+    try:
+        res = load_corpus(dirs, check=True)
+    except CorpusError as e:
+        raise BakebotError(str(e)) from None
+    for err in res.errors:
+        typer.echo(f"warning: skipped {err}", err=True)
+    recipes = [r for r in res.recipes if r.labelled]
+    if not recipes:
+        raise BakebotError(f"no labelled recipes in {', '.join(map(str, dirs))}")
+    return recipes
+
+
+def _corpus_dirs(corpus: list[Path] | None, default: str) -> list[Path]:
+    if corpus:
+        return corpus
+    root = default_corpus()
+    if root is None:
+        raise BakebotError("no corpus given and none found at ../shared/corpus; pass --corpus DIR")
+    return [root / default]
+
+
+Corpus = Annotated[list[Path] | None, typer.Option("--corpus", help="Corpus folders (searched for *.json).")]
+
+
+def train_cmd(
+    output: Annotated[Path, typer.Option("-o", "--output", help="Model file to write.")],
+    corpus: Corpus = None,
+    features: Annotated[str, typer.Option(help="Feature set: full or paper.")] = "full",
+    seed: Annotated[int, typer.Option(help="Random seed.")] = 0,
+    l2: Annotated[float, typer.Option(help="L2 regularisation.")] = 1.0,
+) -> None:
+    """Train the grounding model on labelled corpora and write it as a JSON model file."""
+    recipes = _load(_corpus_dirs(corpus, "bakebot/train"))
+    model = Grounder(feature_set=features, random_state=seed, l2=l2).fit(recipes)
+    model.save(output, data_hash(recipes))
+    rounds = model.training_["rounds"]
+    typer.echo(
+        f"trained {features} model on {len(recipes)} recipes, {model.training_['sentences']} sentences, "
+        f"{len(model.weights_)} weights, {len(rounds)} rounds; wrote {output}"
+    )
+
+
+def parse_cmd(
+    recipe: Annotated[Path, typer.Argument(help="A recipe: text, saved web page or corpus file.")],
+    model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
+    as_json: Annotated[bool, typer.Option("--json")] = False,
+) -> None:
+    """Infer each sentence's kitchen actions, with the model's probability for them."""
+    from bakebot.pipeline import infer_action_plan
+    from bakebot.recipe import read_recipe
+
+    r = read_recipe(recipe)
+    plan = infer_action_plan(r, load_model(model))
+    if as_json:
+        out = {
+            "title": plan.title,
+            "ingredients": [{"id": i, "text": t} for i, t in plan.ingredients],
+            "sentences": [
+                {"text": s.text, "actions": [str(a) for a in s.actions], "p": round(s.p or 0.0, 4)}
+                for s in plan.sentences
+            ],
+            "actions": [str(a) for a in plan.actions],
+        }
+        typer.echo(json.dumps(out, indent=2, ensure_ascii=False))
+        return
+    typer.echo(plan.title)
+    typer.echo("kitchen: " + ", ".join(i for i, _ in plan.ingredients))
+    for n, s in enumerate(plan.sentences, 1):
+        mark = "  ?" if (s.p or 0.0) < LOW_P else ""
+        typer.echo(f"{n:>3}. {s.text}\n     -> {format_actions(s.actions)}   p={s.p or 0.0:.2f}{mark}")
+
+
+def evaluate_cmd(
+    corpus: Corpus = None,
+    model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
+    protocol: Annotated[
+        str | None, typer.Option(help="'paper': repeated random 45/15 splits, both feature sets.")
+    ] = None,
+    splits: Annotated[int, typer.Option(help="Number of random splits (paper protocol, learning curve).")] = 20,
+    seed: Annotated[int, typer.Option(help="Seed of the splits.")] = 0,
+    learning_curve: Annotated[bool, typer.Option("--learning-curve", help="Paper Figures 6 and 7.")] = False,
+    segmentation: Annotated[bool, typer.Option("--segmentation", help="Score sentence splitting.")] = False,
+    out: Annotated[Path, typer.Option(help="Folder for PNG, JSON and the resumable cache.")] = Path("out/evaluate"),
+    as_json: Annotated[bool, typer.Option("--json")] = False,
+    show: Annotated[int, typer.Option(help="How many wrong sentences to list.")] = 20,
+) -> None:
+    """Score the model (or sentence splitting) against a labelled corpus."""
+    if segmentation:
+        _segmentation(_corpus_dirs(corpus, "bakebot/dev"), as_json)
+        return
+    if protocol is not None or learning_curve:
+        if protocol not in (None, "paper"):
+            raise BakebotError(f"unknown protocol {protocol!r}; the known one is 'paper'")
+        _paper(_corpus_dirs(corpus, "bakebot-2012"), splits, seed, learning_curve, out, as_json)
+        return
+    from bakebot.language.evaluate import evaluate
+    from bakebot.recipe import split_sentences
+
+    recipes = _load(_corpus_dirs(corpus, "bakebot/dev"))
+    sc = evaluate(load_model(model), recipes, splitter=split_sentences)
+    d = sc.as_dict()
+    if as_json:
+        typer.echo(json.dumps(d, indent=2, ensure_ascii=False))
+        return
+    for w in sc.wrong[:show]:
+        typer.echo(f"{w.recipe} #{w.index}: {w.text}\n   gold      {w.gold}\n   predicted {w.predicted}  p={w.p:.2f}")
+    if len(sc.wrong) > show:
+        typer.echo(f"... and {len(sc.wrong) - show} more wrong sentences (--show N, or --json for all)")
+    typer.echo(f"recipes {sc.recipes}, sentences {sc.sentences}")
+    typer.echo(f"sentence accuracy                      {d['sentence_accuracy']:.1%}")
+    typer.echo(f"recipe accuracy (end to end)           {d['recipe_accuracy']:.1%}")
+    typer.echo(f"recipe accuracy (gold sentences)       {d['recipe_accuracy_gold_sentences']:.1%}")
+    typer.echo(f"coverage (gold / predicted)            {d['coverage']:.1%} / {d['predicted_coverage']:.1%}")
+
+
+def _segmentation(dirs: list[Path], as_json: bool) -> None:
+    from bakebot.recipe import evaluate_segmentation
+
+    score = evaluate_segmentation(_load(dirs))
+    d = score.as_dict()
+    if as_json:
+        typer.echo(json.dumps(d, indent=2, ensure_ascii=False))
+        return
+    typer.echo(
+        f"sentence boundaries: precision {score.precision:.4f}  recall {score.recall:.4f}  F1 {score.f1:.4f}"
+    )
+
+
+def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_json: bool) -> None:
+    from bakebot.language.protocol import learning_curve, paper_protocol, plot_learning_curve
+
+    res = load_corpus(dirs, check=False)
+    recipes = res.recipes
+    if not recipes:
+        raise BakebotError(f"no recipes in {', '.join(map(str, dirs))}")
+    cache = out / "cache"
+
+    def progress(job: object, r: dict[str, float]) -> None:
+        if not as_json:
+            typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)  # type: ignore[attr-defined]
+
+    if curve:
+        c = learning_curve(recipes, n_splits=min(splits, 5) if splits == 20 else splits, seed=seed, cache=cache,
+                           progress=progress)
+        from bakebot.language.model import write_atomic
+
+        write_atomic(out / "learning_curve.json", json.dumps(c, indent=2))
+        plot_learning_curve(c, "sentence_accuracy", out / "learning_curve_sentences.png",
+                            "Instruction-level inference (paper Fig. 6)")
+        plot_learning_curve(c, "recipe_accuracy", out / "learning_curve_recipes.png",
+                            "End-to-end inference (paper Fig. 7)")
+        if as_json:
+            typer.echo(json.dumps(c, indent=2))
+        else:
+            typer.echo(f"wrote {out}/learning_curve.json and the two PNGs beside it")
+        return
+    result = paper_protocol(recipes, n_splits=splits, seed=seed, cache=cache, progress=progress)
+    if as_json:
+        typer.echo(json.dumps(result, indent=2))
+        return
+    typer.echo(f"2012 corpus, {splits} random 45/15 splits, seed {seed}: mean (std)")
+    typer.echo(f"{'':8}{'sentence':>16}{'recipe':>16}{'sentence, no num':>20}{'recipe, no num':>18}")
+    for fs, f in result.items():
+        cells = [f"{f[m]['mean']:.1%} ({f[m]['std']:.1%})" for m in (
+            "sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers")]
+        typer.echo(f"{fs:8}{cells[0]:>16}{cells[1]:>16}{cells[2]:>20}{cells[3]:>18}")
+    typer.echo(f"{'paper':8}{'':>16}{'':>16}{'49.0%':>20}{'26.7%':>18}")
+
+
+def bench_cmd(
+    corpus: Corpus = None,
+    model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
+    repeat: Annotated[int, typer.Option(help="Times each recipe is parsed.")] = 3,
+    as_json: Annotated[bool, typer.Option("--json")] = False,
+) -> None:
+    """Parse time per recipe, training time, and how parse time grows with sentences and ingredients."""
+    from bakebot.language.bench import bench
+
+    result = bench(_load(_corpus_dirs(corpus, "bakebot/dev")), load_model(model), repeat=repeat,
+                   train_dirs=_corpus_dirs(None, "bakebot/train") if corpus is None else None)
+    if as_json:
+        typer.echo(json.dumps(result, indent=2))
+        return
+    for k, v in result.items():
+        typer.echo(f"{k:32} {json.dumps(v)}")

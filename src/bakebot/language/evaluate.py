@@ -1,0 +1,112 @@
+"""Scores of the grounding model against a labelled corpus (paper 5.2, ANNOTATION.md).
+
+- sentence accuracy: each sentence from its gold start state, exact match;
+- recipe accuracy end-to-end: from the raw instruction text, with the system's own
+  sentence splitting and its own predicted states, the whole sequence exact;
+- recipe accuracy with gold sentence boundaries (the paper's end-to-end figure);
+- coverage: the share of sentences without ``human()`` (gold and predicted).
+
+The 2012 corpus is scored as its README says: its skipped kinds are dropped from the
+gold, and every figure is also given without the numbers of preheat and bake.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from bakebot.corpus import CorpusRecipe
+from bakebot.kitchen import Action, Kind, format_actions
+from bakebot.language.model import Grounder, lenient_states
+
+Splitter = Callable[[str], list[str]]
+
+
+def _strip_numbers(acts: Sequence[Action]) -> tuple[Action, ...]:
+    return tuple(a.without_number() for a in acts)
+
+
+@dataclass
+class WrongSentence:
+    recipe: str
+    index: int
+    text: str
+    gold: str
+    predicted: str
+    p: float
+
+
+@dataclass
+class Scores:
+    recipes: int = 0
+    sentences: int = 0
+    sentence_correct: int = 0
+    sentence_correct_no_numbers: int = 0
+    recipe_correct: int = 0
+    recipe_correct_gold_sentences: int = 0
+    recipe_correct_no_numbers: int = 0
+    gold_unsupported: int = 0
+    predicted_unsupported: int = 0
+    wrong: list[WrongSentence] = field(default_factory=list)
+
+    @staticmethod
+    def _share(n: int, d: int) -> float:
+        return n / d if d else 0.0
+
+    def as_dict(self, wrong: bool = True) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "sentence_accuracy": round(self._share(self.sentence_correct, self.sentences), 4),
+            "sentence_accuracy_no_numbers": round(self._share(self.sentence_correct_no_numbers, self.sentences), 4),
+            "recipe_accuracy": round(self._share(self.recipe_correct, self.recipes), 4),
+            "recipe_accuracy_gold_sentences": round(self._share(self.recipe_correct_gold_sentences, self.recipes), 4),
+            "recipe_accuracy_no_numbers": round(self._share(self.recipe_correct_no_numbers, self.recipes), 4),
+            "coverage": round(1 - self._share(self.gold_unsupported, self.sentences), 4),
+            "predicted_coverage": round(1 - self._share(self.predicted_unsupported, self.sentences), 4),
+            "sentences": self.sentences,
+            "recipes": self.recipes,
+        }
+        if wrong:
+            out["wrong"] = [w.__dict__ for w in self.wrong]
+        return out
+
+
+def evaluate(
+    model: Grounder,
+    recipes: Sequence[CorpusRecipe],
+    splitter: Splitter | None = None,
+    end_to_end: bool = True,
+) -> Scores:
+    """Score ``model`` on labelled ``recipes``; ``splitter`` splits raw steps into sentences."""
+    sc = Scores()
+    for r in recipes:
+        if not r.labelled:
+            continue
+        sc.recipes += 1
+        ings = [(i.id, i.text) for i in r.ingredients]
+        space = r.space
+        for i, (start, _ok) in enumerate(lenient_states(r)):
+            gold = r.gold(i)
+            best = model.predict_sentence(r.sentences[i].text, ings, start, space)[0]
+            sc.sentences += 1
+            sc.gold_unsupported += any(a.kind is Kind.HUMAN for a in gold)
+            sc.predicted_unsupported += any(a.kind is Kind.HUMAN for a in best.actions)
+            if best.actions == gold:
+                sc.sentence_correct += 1
+            else:
+                sc.wrong.append(WrongSentence(r.id, i + 1, r.sentences[i].text, format_actions(gold),
+                                              format_actions(best.actions), round(best.p, 3)))
+            sc.sentence_correct_no_numbers += _strip_numbers(best.actions) == _strip_numbers(gold)
+        gold_flat = tuple(a for acts in r.gold_sequence() for a in acts)
+        joint = model.predict([s.text for s in r.sentences], ings, space)
+        flat = tuple(a for acts in joint.steps for a in acts)
+        sc.recipe_correct_gold_sentences += flat == gold_flat
+        sc.recipe_correct_no_numbers += _strip_numbers(flat) == _strip_numbers(gold_flat)
+        if end_to_end and splitter is not None:
+            steps = r.instructions or tuple(s.text for s in r.sentences)
+            sentences = [s for step in steps for s in splitter(step)]
+            e2e = model.predict(sentences, ings, space)
+            sc.recipe_correct += tuple(a for acts in e2e.steps for a in acts) == gold_flat
+        else:
+            sc.recipe_correct += flat == gold_flat
+    return sc

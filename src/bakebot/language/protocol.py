@@ -1,0 +1,188 @@
+"""The paper's experiments on the 2012 corpus: repeated random 45/15 splits (5.2) and the
+learning curves of Figures 6 and 7.
+
+Every (feature set, split, training size) is one job; jobs run in parallel processes and
+each result is written atomically to a cache folder as it finishes, so an interrupted run
+resumes where it stopped and a finished one is read back, not recomputed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from bakebot.corpus import CorpusRecipe
+from bakebot.errors import ModelError
+from bakebot.language.evaluate import evaluate
+from bakebot.language.model import Grounder, write_atomic
+
+METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers")
+PAPER_FIGURES = {"sentence_accuracy_no_numbers": 0.49, "recipe_accuracy_no_numbers": 4 / 15}
+
+
+@dataclass(frozen=True)
+class Job:
+    feature_set: str
+    split: int
+    size: int
+    train: tuple[str, ...]
+    test: tuple[str, ...]
+    seed: int
+
+    def key(self) -> str:
+        h = hashlib.sha256(json.dumps([self.train, self.test]).encode()).hexdigest()[:10]
+        return f"{self.feature_set}-s{self.split}-n{self.size}-seed{self.seed}-{h}"
+
+
+def splits(ids: Sequence[str], n: int, seed: int, test_size: int = 15) -> list[tuple[list[str], list[str]]]:
+    """``n`` random (train, test) splits; the train part is in a random order (for the curves)."""
+    if len(ids) <= test_size:
+        raise ModelError(f"need more than {test_size} recipes for a split; got {len(ids)}")
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(n):
+        perm = [ids[i] for i in rng.permutation(len(ids))]
+        out.append((perm[test_size:], perm[:test_size]))
+    return out
+
+
+_RECIPES: dict[str, CorpusRecipe] = {}
+
+
+def _init(recipes: dict[str, CorpusRecipe]) -> None:
+    _RECIPES.clear()
+    _RECIPES.update(recipes)
+
+
+def _run(job: Job) -> dict[str, Any]:
+    model = Grounder(feature_set=job.feature_set, random_state=job.seed)
+    model.fit([_RECIPES[i] for i in job.train])
+    # The 2012 corpus has no instruction text of its own: recipes are scored on its sentences.
+    sc = evaluate(model, [_RECIPES[i] for i in job.test], splitter=None)
+    return {k: v for k, v in sc.as_dict(wrong=False).items() if k in METRICS} | {"sentences": sc.sentences}
+
+
+def run_jobs(
+    jobs: Sequence[Job],
+    recipes: Sequence[CorpusRecipe],
+    cache: Path | None,
+    workers: int | None = None,
+    progress: Callable[[Job, dict[str, Any]], None] | None = None,
+) -> dict[str, dict[str, Any]]:
+    by_id = {r.id: r for r in recipes}
+    results: dict[str, dict[str, Any]] = {}
+    todo = []
+    for job in jobs:
+        f = cache / f"{job.key()}.json" if cache else None
+        if f is not None and f.exists():
+            try:
+                results[job.key()] = json.loads(f.read_text())
+                continue
+            except (OSError, json.JSONDecodeError):
+                pass  # a damaged cache entry is recomputed
+        todo.append(job)
+    workers = workers or min(len(todo), os.cpu_count() or 1) or 1
+    if todo:
+        with ProcessPoolExecutor(max_workers=workers, initializer=_init, initargs=(by_id,)) as pool:
+            for job, res in zip(todo, pool.map(_run, todo), strict=True):
+                results[job.key()] = res
+                if cache is not None:
+                    write_atomic(cache / f"{job.key()}.json", json.dumps(res))
+                if progress:
+                    progress(job, res)
+    return results
+
+
+def _summary(values: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
+    return {
+        m: {
+            "mean": round(float(np.mean([v[m] for v in values])), 4),
+            "std": round(float(np.std([v[m] for v in values])), 4),
+        }
+        for m in METRICS
+    }
+
+
+def paper_protocol(
+    recipes: Sequence[CorpusRecipe],
+    n_splits: int = 20,
+    seed: int = 0,
+    feature_sets: Sequence[str] = ("paper", "full"),
+    cache: Path | None = None,
+    workers: int | None = None,
+    progress: Callable[[Job, dict[str, Any]], None] | None = None,
+) -> dict[str, Any]:
+    """Mean and spread of the scores over ``n_splits`` random 45/15 splits, per feature set."""
+    ids = sorted(r.id for r in recipes)
+    parts = splits(ids, n_splits, seed)
+    jobs = [Job(fs, s, len(tr), tuple(tr), tuple(te), seed) for fs in feature_sets for s, (tr, te) in enumerate(parts)]
+    res = run_jobs(jobs, recipes, cache, workers, progress)
+    return {fs: _summary([res[j.key()] for j in jobs if j.feature_set == fs]) for fs in feature_sets}
+
+
+def learning_curve(
+    recipes: Sequence[CorpusRecipe],
+    sizes: Sequence[int] = (1, 5, 10, 15, 20, 25, 30, 35, 40, 45),
+    n_splits: int = 5,
+    seed: int = 0,
+    feature_sets: Sequence[str] = ("paper", "full"),
+    cache: Path | None = None,
+    workers: int | None = None,
+    progress: Callable[[Job, dict[str, Any]], None] | None = None,
+) -> dict[str, Any]:
+    """Scores against training size, the test set fixed per split (paper Figures 6 and 7)."""
+    ids = sorted(r.id for r in recipes)
+    parts = splits(ids, n_splits, seed)
+    jobs = [
+        Job(fs, s, n, tuple(tr[:n]), tuple(te), seed)
+        for fs in feature_sets
+        for s, (tr, te) in enumerate(parts)
+        for n in sizes
+        if n <= len(tr)
+    ]
+    res = run_jobs(jobs, recipes, cache, workers, progress)
+    out: dict[str, Any] = {"sizes": list(sizes), "splits": n_splits, "seed": seed}
+    for fs in feature_sets:
+        out[fs] = {
+            str(n): _summary([res[j.key()] for j in jobs if j.feature_set == fs and j.size == n]) for n in sizes
+        }
+    return out
+
+
+def plot_learning_curve(curve: dict[str, Any], metric: str, path: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
+    sizes = curve["sizes"]
+    for fs in ("paper", "full"):
+        if fs not in curve:
+            continue
+        mean = [curve[fs][str(n)][metric]["mean"] for n in sizes]
+        std = [curve[fs][str(n)][metric]["std"] for n in sizes]
+        ax.errorbar(sizes, mean, yerr=std, marker="o", capsize=3, label=f"{fs} features")
+    ref = PAPER_FIGURES.get(metric)
+    if ref is not None:
+        ax.axhline(ref, color="grey", linestyle="--", label="paper, 45 recipes")
+    ax.set_xlabel("training recipes")
+    ax.set_ylabel(metric.replace("_", " "))
+    ax.set_ylim(0, 1)
+    ax.set_title(title)
+    ax.legend(loc="lower right")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp.png")
+    fig.savefig(tmp)
+    plt.close(fig)
+    os.replace(tmp, path)
