@@ -47,3 +47,31 @@ def plan_motions(plan: BakingPlan, planner: MotionPlanner | None = None) -> list
         out.append(PlannedStep(step, motions, before, after))
         state = after
     return out
+
+
+def report(plan: BakingPlan, planned: list[PlannedStep]) -> dict[str, object]:
+    """The plan as JSON-ready data: steps with motion primitives, human requests, counts."""
+    steps = []
+    for p in planned:
+        s = p.step
+        entry: dict[str, object] = {
+            "index": s.index,
+            "kind": s.kind,
+            "action": str(s.action) if s.action is not None else None,
+            "sentence": s.sentence,
+        }
+        if s.is_human:
+            entry["say"] = s.say
+        else:
+            entry["goal"] = sorted(" ".join(a) for a in s.goal)
+            entry["motions"] = [str(m) for m in p.motions]
+        steps.append(entry)
+    return {
+        "title": plan.title,
+        "profile": plan.profile.name,
+        "steps": steps,
+        "human_requests": [s.say for s in plan.human_steps],
+        "robot_steps": len(plan.robot_steps),
+        "human_steps": len(plan.human_steps),
+        "motion_steps": sum(len(p.motions) for p in planned),
+    }
