@@ -23,7 +23,7 @@ from bakebot.execute.report import RunReport
 from bakebot.execute.session import RunOptions, baking_plan, prepare, read_options, resume
 from bakebot.execute.timeline import draw_timeline
 from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, trials
-from bakebot.robot.layout import grid_layout
+from bakebot.robot.world import World
 
 REPORT = "report.json"
 TIMELINE = "timeline.png"
@@ -98,11 +98,13 @@ def _action_plan(recipe: str, gold: bool) -> Any:
 
 def _show_kitchen(console: Console, action_plan: Any, plan: Any) -> None:
     table = Table(title=f"{action_plan.title}: the kitchen", show_lines=False)
-    for col in ("item", "x (m)", "y (m)", "radius (m)", "holds"):
+    for col in ("item", "ingredient id", "x (m)", "y (m)", "radius (m)", "holds"):
         table.add_column(col)
     lines = dict(action_plan.ingredients)
-    for item in grid_layout(action_plan.ingredient_ids):
-        table.add_row(item.name, f"{item.x:+.2f}", f"{item.y:.2f}", f"{item.radius:.3f}", lines.get(item.name, ""))
+    for item in World.initial(action_plan.ingredient_ids).items:
+        ingredient = item.name[len("bowl-"):] if item.kind == "ingredient-bowl" else ""
+        table.add_row(item.name, ingredient, f"{item.x:+.2f}", f"{item.y:.2f}", f"{item.radius:.3f}",
+                      lines.get(ingredient, ""))
     console.print(table)
     steps = Table(title="the plan: baking primitives")
     for col in ("#", "primitive", "sentence"):
