@@ -53,7 +53,7 @@ def train_cmd(
     corpus: Corpus = None,
     features: Annotated[str, typer.Option(help="Feature set: full or paper.")] = "full",
     seed: Annotated[int, typer.Option(help="Random seed.")] = 0,
-    l2: Annotated[float, typer.Option(help="L2 regularisation.")] = 1.0,
+    l2: Annotated[float, typer.Option(help="L2 regularisation.")] = 0.3,
 ) -> None:
     """Train the grounding model on labelled corpora and write it as a JSON model file."""
     recipes = _load(_corpus_dirs(corpus, "bakebot/train"))

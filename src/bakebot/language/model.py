@@ -102,7 +102,7 @@ class Grounder:
     depth: int = 7
     max_depth: int = 16
     recipe_beam: int = 5
-    l2: float = 1.0
+    l2: float = 0.3
     rounds: int = 3
     negatives: int = 30
     margin: float = 12.0
@@ -369,6 +369,7 @@ def write_atomic(path: Path, text: str) -> None:
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
+        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
