@@ -87,6 +87,7 @@ class SentenceFeatures:
     words: dict[str, IngredientWords] = field(init=False)
     twins: dict[str, tuple[str, ...]] = field(init=False)
     classes: tuple[str, ...] = field(init=False)
+    bigrams: tuple[str, ...] = field(init=False)
     mentioned: list[tuple[int, str]] = field(init=False)
     n_mixwords: int = field(init=False)
     n_waitwords: int = field(init=False)
@@ -100,6 +101,8 @@ class SentenceFeatures:
         tokens = tokenize(self.text)
         stems = [t.stem for t in tokens]
         self.bow = tuple(sorted({s for s in stems if not s[0].isdigit()}))
+        words = [s for s in stems if s.isalpha() and s not in STOPWORDS]
+        self.bigrams = tuple(sorted({f"{a}_{b}" for a, b in zip(words, words[1:], strict=False)}))
         self.mentions = find_mentions(tokens, self.ingredients)
         self.temps = temperatures(self.text)
         self.times = times(self.text)
@@ -219,6 +222,8 @@ class SentenceFeatures:
         if first:
             out += [f"{k}|w={w}" for w in self.bow]
             out += [f"{k}|cls={c}" for c in self.classes]
+            if action.kind in (Kind.HUMAN, Kind.WAIT, Kind.SCRAPE):
+                out += [f"{k}|bi={b}" for b in self.bigrams]
         if order != "na":
             out.append(f"{k}|ord={order}")
             out.append(f"{k}|ord={order}|prev={prev}")
@@ -313,6 +318,7 @@ class SentenceFeatures:
         if length == 0:
             out += [f"empty|w={w}" for w in self.bow]
             out += [f"empty|cls={c}" for c in self.classes]
+            out += [f"empty|bi={b}" for b in self.bigrams]
         for iid in unused:
             m = self.mentions.get(iid)
             if m is None or m.kind == NONE:

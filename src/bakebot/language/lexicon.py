@@ -76,10 +76,7 @@ WORD_CLASSES: dict[str, frozenset[str]] = {
         "freeze freezer cover wrap flip invert remove rack toothpick test dice mince grate zest peel core drain "
         "toast pipe brush dip dust sift cube shred whip divide shape flatten unmold"
     ),
-    "inert": _stems(
-        "serve serving enjoy store storing airtight makes yields yield keep note tip optional recommend like "
-        "prefer want love leftovers stored servings"
-    ),
+    "inert": _stems("serve serving enjoy store storing airtight yields yield note tip leftovers stored servings"),
     "wait": _stems("cool cooled cooling stand rest set sit sitting minutes completely"),
     "pan": _stems("pan sheet tray dish tin mold ramekin skillet plate platter cups liners parchment paper foil"),
     "greasing": _stems("grease greased spray sprayed line lined butter oil parchment"),

@@ -22,7 +22,7 @@ import numpy as np
 from bakebot.corpus import CorpusRecipe
 from bakebot.errors import ModelError
 from bakebot.language.evaluate import evaluate
-from bakebot.language.model import Grounder, write_atomic
+from bakebot.language.model import Grounder, code_hash, write_atomic
 
 METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers")
 PAPER_FIGURES = {"sentence_accuracy_no_numbers": 0.49, "recipe_accuracy_no_numbers": 4 / 15}
@@ -38,7 +38,8 @@ class Job:
     seed: int
 
     def key(self) -> str:
-        h = hashlib.sha256(json.dumps([self.train, self.test]).encode()).hexdigest()[:10]
+        # The code's hash is part of the key: results of other code are not reused.
+        h = hashlib.sha256(json.dumps([self.train, self.test, code_hash()]).encode()).hexdigest()[:10]
         return f"{self.feature_set}-s{self.split}-n{self.size}-seed{self.seed}-{h}"
 
 
