@@ -22,7 +22,7 @@ from bakebot.execute.events import Event, Observer
 from bakebot.execute.report import RunReport
 from bakebot.execute.session import RunOptions, baking_plan, prepare, read_options, resume
 from bakebot.execute.timeline import draw_timeline
-from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, trials
+from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, TrialSummary, compare, trials
 from bakebot.robot.world import World
 
 REPORT = "report.json"
@@ -128,7 +128,7 @@ def run_cmd(
     recipe: str = typer.Argument("", help="recipe file; leave out with --resume"),
     profile: str = typer.Option("extended", help="baking primitives the robot has: paper or extended"),
     faults: str = typer.Option("none", help="fault profile: none or paper (or a profile file)"),
-    recovery: str = typer.Option("full", help="recovery policy: paper or full"),
+    recovery: str = typer.Option("full", help="recovery policy: none, paper, grasps or full"),
     partner: str = typer.Option("terminal", help="the human partner: terminal or auto (confirms every request)"),
     seed: int = typer.Option(0, help="seed of perception noise, durations and faults"),
     out: Annotated[Path | None, typer.Option("--out", help="run folder (default runs/<recipe-id>-<seed>)")] = None,
@@ -206,25 +206,46 @@ def trials_cmd(
     recipe: str = typer.Argument(..., help="recipe file"),
     n: int = typer.Option(PAPER_RUNS, "-n", help="number of runs"),
     faults: str = typer.Option("paper", help="fault profile: none or paper"),
-    recovery: str = typer.Option("paper", help="recovery policy: paper or full"),
+    recovery: str = typer.Option("paper", help="recovery policy: none, paper, grasps or full"),
     seed: int = typer.Option(0, help="run i is seeded with SEED + i"),
     profile: str = typer.Option("extended", help="baking primitives the robot has: paper or extended"),
     processes: int = typer.Option(2, help="parallel processes"),
     as_json: bool = typer.Option(False, "--json", help="print the figures as JSON"),
+    compare_all: bool = typer.Option(False, "--compare", help="run the same seeds under every recovery policy"),
 ) -> None:
     """Run RECIPE many times on the simulated robot and compare with the paper's 27 trials."""
     try:
         if n < 1:
             raise BakebotError(f"-n must be at least 1; got {n}")
         RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed)
-        summary = trials(_action_plan(recipe, gold=True), n, faults, recovery, seed, profile, processes)
+        plan = _action_plan(recipe, gold=True)
+        if compare_all:
+            summaries = compare(plan, n, faults, seed, profile, processes=processes)
+        else:
+            summaries = {recovery: trials(plan, n, faults, recovery, seed, profile, processes)}
     except BakebotError as e:
         Console(stderr=True).print(f"bakebot: {e}", markup=False, highlight=False)
         raise typer.Exit(2) from None
     if as_json:
-        sys.stdout.write(json.dumps(summary.to_json(), indent=1, sort_keys=True) + "\n")
+        data = {k: v.to_json() for k, v in summaries.items()} if compare_all else summaries[recovery].to_json()
+        sys.stdout.write(json.dumps(data, indent=1, sort_keys=True) + "\n")
         return
     c = Console()
+    if compare_all:
+        table = Table(title=f"{n} runs per recovery policy, faults={faults}, seeds {seed}..{seed + n - 1}")
+        for col in ("recovery", "finished", "share", "mean min", "sd min", "partner steps"):
+            table.add_column(col)
+        table.add_row("paper's robot", f"{PAPER_FINISHED}/{PAPER_RUNS}", f"{PAPER_FINISHED / PAPER_RUNS:.0%}",
+                      f"{PAPER_MEAN_MINUTES:.0f}", "", "")
+        for name, s in summaries.items():
+            table.add_row(name, f"{s.finished}/{s.runs}", f"{s.finished_share:.0%}", f"{s.mean_minutes:.1f}",
+                          f"{s.std_minutes:.1f}", str(s.human_steps))
+        c.print(table)
+        return
+    _print_summary(c, summaries[recovery], faults, recovery, seed, n)
+
+
+def _print_summary(c: Console, summary: TrialSummary, faults: str, recovery: str, seed: int, n: int) -> None:
     c.print(f"{summary.runs} runs, faults={faults}, recovery={recovery}, seeds {seed}..{seed + n - 1}")
     c.print(f"  finished: {summary.finished}/{summary.runs} ({summary.finished_share:.0%})   "
             f"paper: {PAPER_FINISHED}/{PAPER_RUNS} ({PAPER_FINISHED / PAPER_RUNS:.0%})")

@@ -28,12 +28,16 @@ class Policy:
             raise ConfigError(f"policy {self.name}: max_tries must be at least 1; got {self.max_tries}")
 
 
+#: no recovery at all: the first failure ends the run (a baseline for the others)
+NONE = Policy("none", max_tries=1)
 #: the paper's runs: minor failures replanned at run time; a serious fault ends the run
 PAPER = Policy("paper", max_tries=4)
+#: the paper's, and a grasp position that failed is ruled out for the replan
+GRASPS = Policy("grasps", max_tries=4, other_grasps=True)
 #: replanning, the other grasp positions, and the human partner redoing a step
 FULL = Policy("full", max_tries=4, other_grasps=True, ask_human=True)
 
-POLICIES = {p.name: p for p in (PAPER, FULL)}
+POLICIES = {p.name: p for p in (NONE, PAPER, GRASPS, FULL)}
 
 
 def get_policy(name: str) -> Policy:

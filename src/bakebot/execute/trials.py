@@ -135,3 +135,16 @@ def trials(
     """Run ``action_plan`` ``n`` times and sum the runs up (the library call behind ``bakebot trials``)."""
     reports = run_trials(action_plan, n, faults, recovery, seed, profile, processes)
     return summarise(reports, faults, recovery, seed)
+
+
+def compare(
+    action_plan: ActionPlan,
+    n: int = PAPER_RUNS,
+    faults: str = "paper",
+    seed: int = 0,
+    profile: str = "extended",
+    policies: tuple[str, ...] = ("none", "paper", "grasps", "full"),
+    processes: int | None = None,
+) -> dict[str, TrialSummary]:
+    """The same ``n`` seeds under each recovery policy: how much each kind of recovery helps."""
+    return {p: trials(action_plan, n, faults, p, seed, profile, processes) for p in policies}
