@@ -201,9 +201,8 @@ def _allowed(
     out: list[Action] = []
     if Kind.POUR in kinds:
         out += [Action(Kind.POUR, i) for i in state.unused]
-    if state.bowl:
-        if Kind.MIX in kinds:
-            out.append(_SIMPLE[Kind.MIX])
+    if state.bowl and Kind.MIX in kinds:
+        out.append(_SIMPLE[Kind.MIX])
     if Kind.SCRAPE in kinds and (state.bowl or not space.scrape_needs_bowl):
         out.append(_SIMPLE[Kind.SCRAPE])
     oven_free = not state.oven
