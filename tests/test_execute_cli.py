@@ -31,7 +31,7 @@ def test_run_afghan_without_faults_finishes(tmp_path: Path) -> None:
     report = json.loads((tmp_path / "report.json").read_text())
     assert report["outcome"] == "done" and report["final_world"]["baked_minutes"] == 15
     assert {"plan", "steps", "faults", "human_requests", "final_world"} <= set(report)
-    assert all({"start", "end", "outcome", "tries"} <= set(s) for s in report["steps"])
+    assert all({"start", "end", "outcome", "tries", "retries"} <= set(s) for s in report["steps"])
     assert (tmp_path / "timeline.png").stat().st_size > 1000
     assert (tmp_path / "checkpoint.json").is_file()
     assert "butter" in out and "done" in out
@@ -75,7 +75,7 @@ def test_sigterm_leaves_a_resumable_run(tmp_path: Path) -> None:
     args = [AFGHAN, "--partner", "auto", "--faults", "paper", "--recovery", "full", "--seed", "2", "--gold"]
     env = dict(os.environ, COLUMNS="100")
     proc = subprocess.Popen([*base, "run", *args, "--out", str(cut), "--pace", "0.02"], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 30
     while not (cut / "checkpoint.json").exists() and time.monotonic() < deadline:
         time.sleep(0.05)
@@ -87,10 +87,10 @@ def test_sigterm_leaves_a_resumable_run(tmp_path: Path) -> None:
     position = json.loads((cut / "checkpoint.json").read_text())["position"]
     assert position >= 1
     resumed = subprocess.run([*base, "run", "--resume", str(cut)], env=env, capture_output=True, text=True,
-                             timeout=60)
+                             stdin=subprocess.DEVNULL, timeout=60)
     assert resumed.returncode in (0, 1), resumed.stderr
     done = subprocess.run([*base, "run", *args, "--out", str(whole)], env=env, capture_output=True, text=True,
-                          timeout=60)
+                          stdin=subprocess.DEVNULL, timeout=60)
     assert done.returncode == resumed.returncode
     a = json.loads((cut / "report.json").read_text())
     b = json.loads((whole / "report.json").read_text())

@@ -78,13 +78,28 @@ class Pacer(Observer):
             time.sleep(self.seconds)
 
 
-def _partner(name: str) -> Any:
+class PausingPartner:
+    """A partner that stops the live progress bar while the person reads and answers."""
+
+    def __init__(self, partner: Any, live: LiveProgress) -> None:
+        self.partner = partner
+        self.live = live
+
+    def ask(self, request: str) -> Any:
+        self.live.progress.stop()
+        try:
+            return self.partner.ask(request)
+        finally:
+            self.live.progress.start()
+
+
+def _partner(name: str, as_json: bool) -> Any:
     from bakebot.plan import AutoPartner, TerminalPartner
 
     if name == "auto":
         return AutoPartner()
     if name == "terminal":
-        return TerminalPartner(output=sys.stderr)
+        return TerminalPartner(output=sys.stderr if as_json else sys.stdout)
     raise BakebotError(f"unknown partner {name!r}; expected terminal or auto")
 
 
@@ -129,7 +144,11 @@ def run_cmd(
     profile: str = typer.Option("extended", help="baking primitives the robot has: paper or extended"),
     faults: str = typer.Option("none", help="fault profile: none or paper (or a profile file)"),
     recovery: str = typer.Option("full", help="recovery policy: none, paper, grasps or full"),
-    partner: str = typer.Option("terminal", help="the human partner: terminal or auto (confirms every request)"),
+    partner: Annotated[
+        str | None,
+        typer.Option(help="the human partner: terminal or auto (confirms every request); default terminal, "
+                     "or the interrupted run's when resuming"),
+    ] = None,
     seed: int = typer.Option(0, help="seed of perception noise, durations and faults"),
     out: Annotated[Path | None, typer.Option("--out", help="run folder (default runs/<recipe-id>-<seed>)")] = None,
     resume_dir: Annotated[
@@ -150,12 +169,12 @@ def run_cmd(
             if not recipe:
                 raise BakebotError("expected a RECIPE file, or --resume RUN_DIR")
             options = RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed,
-                                 recipe=str(Path(recipe).resolve()), gold=gold)
+                                 recipe=str(Path(recipe).resolve()), gold=gold, partner=partner or "terminal")
             action_plan = _action_plan(recipe, gold)
             run_dir = out if out is not None else Path("runs") / f"{Path(recipe).stem}-{seed}"
             for stale in (ckpt.CHECKPOINT, REPORT, TIMELINE):
                 (run_dir / stale).unlink(missing_ok=True)
-        the_partner = _partner(partner)
+        the_partner = _partner(partner or options.partner, as_json)
         plan = baking_plan(action_plan, options.profile)
     except BakebotError as e:
         err.print(f"bakebot: {e}", markup=False, highlight=False)
@@ -164,6 +183,7 @@ def run_cmd(
     if not as_json:
         _show_kitchen(console, action_plan, plan)
     live = LiveProgress(Console(stderr=True), len(P.steps_of(plan)))
+    the_partner = PausingPartner(the_partner, live)
     observers: list[Observer] = [live] + ([Pacer(pace)] if pace > 0 else [])
     previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:

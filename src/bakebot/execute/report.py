@@ -28,12 +28,17 @@ class StepRecord:
     failures: list[dict[str, Any]] = field(default_factory=list)
     reason: str = ""
 
+    @property
+    def retries(self) -> int:
+        """Plans made after the first (replans and plans that could not be made)."""
+        return max(0, self.tries - 1)
+
     def to_json(self) -> dict[str, Any]:
-        return asdict(self)
+        return {**asdict(self), "retries": self.retries}
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> StepRecord:
-        return cls(**d)
+        return cls(**{k: v for k, v in d.items() if k != "retries"})
 
 
 @dataclass(slots=True)

@@ -36,6 +36,8 @@ class RunOptions:
     seed: int = 0
     recipe: str = ""
     gold: bool = True
+    #: who answers the robot's requests (``auto`` or ``terminal``): the CLI builds the partner
+    partner: str = "auto"
 
     def __post_init__(self) -> None:
         get_policy(self.recovery)
