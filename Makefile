@@ -12,8 +12,10 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
+DEMO_RECIPE := src/bakebot/data/recipes/afghan-biscuits.txt
+
 demo: $(STAMP)
-	$(BIN)/bakebot demo
+	$(BIN)/bakebot run $(DEMO_RECIPE) --partner auto --seed 0 --out runs/demo
 
 test: check pytest
 
