@@ -281,8 +281,9 @@ def transition(
         elif "out of reach" in result:
             cause = "out-of-reach"
         return _fail(world, round(minutes / 2, 3), result, cause)
-    new = replace(result, clock=round(world.clock + minutes, 3))
-    return new, Outcome(Status.SUCCESS, minutes)
+    # a motion that waits (bake-pan, wait) has moved the clock on by its own minutes already
+    new = replace(result, clock=round(result.clock + minutes, 3))
+    return new, Outcome(Status.SUCCESS, round(new.clock - world.clock, 3))
 
 
 Result = World | str
