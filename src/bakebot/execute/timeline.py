@@ -26,6 +26,13 @@ def draw_timeline(steps: Sequence[StepRecord], path: str | Path, title: str = ""
             marker = "x" if failure.get("status") == "fault" else "|"
             ax.plot(failure["clock"], row, marker=marker, color="black", markersize=8)
         labels.append(f"{s.index}. {s.action}")
+    from matplotlib.patches import Patch
+
+    ax.legend(
+        handles=[Patch(color=_COLOURS[DONE], label="robot"), Patch(color=_COLOURS[HUMAN], label="partner"),
+                 Patch(color="#b03a2e", label="stopped")],
+        loc="lower right", fontsize=8,
+    )
     ax.set_yticks(range(len(steps)), labels)
     ax.invert_yaxis()
     ax.set_xlabel("simulated minutes")

@@ -12,6 +12,17 @@ Before each motion primitive it draws one number per fault of the profile that m
 the operator (always the same draws, whatever happens, so a seed fixes the faults); when
 one strikes, the motion is not run: the world is disturbed as the profile says and the
 executor is told. Nothing inside the simulator branches on faults.
+
+The ``paper`` profile is set from the paper's observations, not tuned to its totals.
+Of its 27 runs of Afghan Biscuits 16 finished; the other 11 were ended by serious
+faults, a hazard of -ln(16/27) = 0.523 per run. The paper names two serious failures,
+spilling an ingredient and scraping the batter onto the floor or the table, once each,
+so each gets half of that hazard, spread evenly over the baking primitives of the recipe
+where it can happen: the spill over the 5 pours (0.051 per ``pour-bowl``), the lost
+batter over the 1 scrape (0.230 per ``scrape-bowl``). The minor faults it names (the
+fingers slipping off the oven door halfway, the inverse-kinematics planner needing a
+restart) and a failed grasp come without rates in the paper; the profile's rates are
+assumptions that make them common and cheap to recover from, as the paper describes.
 """
 
 from __future__ import annotations
@@ -105,12 +116,12 @@ def _spec(d: Mapping[str, Any], path: Path) -> FaultSpec:
 class FaultInjector:
     """``robot`` with the faults of ``profile`` injected, drawn from a generator seeded by ``seed``."""
 
-    def __init__(self, robot: Robot, profile: FaultProfile, seed: int = 0) -> None:
+    def __init__(self, robot: Robot, profile: FaultProfile | str | Path, seed: int = 0) -> None:
         if not isinstance(robot, Disturbable):
             raise ConfigError("FaultInjector needs a robot that can be disturbed (the simulated robot)")
         self.robot = robot
         self._disturbable: Disturbable = robot
-        self.profile = profile
+        self.profile = profile if isinstance(profile, FaultProfile) else load_fault_profile(profile)
         self.rng = random.Random(f"faults-{seed}")
 
     def perceive(self) -> tuple[DetectedObject, ...]:
