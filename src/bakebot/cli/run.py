@@ -175,7 +175,7 @@ def run_cmd(
             for stale in (ckpt.CHECKPOINT, REPORT, TIMELINE):
                 (run_dir / stale).unlink(missing_ok=True)
         the_partner = _partner(partner or options.partner, as_json)
-        plan = baking_plan(action_plan, options.profile)
+        plan = baking_plan(action_plan, options.profile).validate()
     except BakebotError as e:
         err.print(f"bakebot: {e}", markup=False, highlight=False)
         raise typer.Exit(2) from None
@@ -191,6 +191,7 @@ def run_cmd(
             executor = resume(action_plan, run_dir, the_partner, observers)
         else:
             executor = prepare(action_plan, options, the_partner, observers, run_dir, plan=plan)
+        live.progress.update(live.task, completed=executor.position)
         with live:
             report = executor.run()
     except KeyboardInterrupt:
