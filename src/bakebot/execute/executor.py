@@ -26,6 +26,7 @@ from bakebot.execute import planning as P
 from bakebot.execute.events import Event, Observer
 from bakebot.execute.policy import Policy
 from bakebot.execute.report import DONE, HUMAN, STOPPED, RunReport, StepRecord
+from bakebot.plan import BakingPlan, MotionPlanner, Partner
 from bakebot.robot.interface import Atom, Robot, Status
 from bakebot.robot.layout import GRASP_POSITIONS, MIXING_BOWL, Placement, free_positions
 
@@ -42,10 +43,10 @@ class Executor:
 
     def __init__(
         self,
-        plan: Any,
+        plan: BakingPlan,
         robot: Robot,
-        planner: Any,
-        partner: Any,
+        planner: MotionPlanner,
+        partner: Partner,
         policy: Policy,
         objects: Mapping[str, str],
         observers: Iterable[Observer] = (),

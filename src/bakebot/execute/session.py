@@ -11,7 +11,6 @@ import json
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
 
 from bakebot.errors import BakebotError, ConfigError
 from bakebot.execute import checkpoint as ckpt
@@ -19,6 +18,7 @@ from bakebot.execute.events import Observer
 from bakebot.execute.executor import Executor
 from bakebot.execute.policy import get_policy
 from bakebot.kitchen import ActionPlan
+from bakebot.plan import BakingPlan, Partner
 from bakebot.robot.faults import FaultInjector, load_fault_profile
 from bakebot.robot.interface import Robot
 from bakebot.robot.sim import SimulatedRobot
@@ -51,7 +51,7 @@ def make_robot(ingredients: Iterable[str], faults: str, seed: int) -> Robot:
     return FaultInjector(robot, profile, seed) if profile.faults else robot
 
 
-def baking_plan(action_plan: ActionPlan, profile: str) -> Any:
+def baking_plan(action_plan: ActionPlan, profile: str) -> BakingPlan:
     from bakebot.plan import assemble, load_profile
 
     return assemble(action_plan, load_profile(profile))
@@ -60,10 +60,10 @@ def baking_plan(action_plan: ActionPlan, profile: str) -> Any:
 def prepare(
     action_plan: ActionPlan,
     options: RunOptions,
-    partner: Any,
+    partner: Partner,
     observers: Iterable[Observer] = (),
     run_dir: str | Path | None = None,
-    plan: Any = None,
+    plan: BakingPlan | None = None,
 ) -> Executor:
     """An executor ready to :meth:`~Executor.run` the plan of ``action_plan`` under ``options``."""
     from bakebot.plan.motion import PyperplanPlanner
@@ -100,7 +100,7 @@ def read_options(run_dir: str | Path) -> RunOptions:
 
 
 def resume(
-    action_plan: ActionPlan, run_dir: str | Path, partner: Any, observers: Iterable[Observer] = ()
+    action_plan: ActionPlan, run_dir: str | Path, partner: Partner, observers: Iterable[Observer] = ()
 ) -> Executor:
     """The executor of the run in ``run_dir``, back at its last checkpoint."""
     options = read_options(run_dir)
