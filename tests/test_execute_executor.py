@@ -17,6 +17,7 @@ from bakebot.execute import checkpoint as ckpt
 from bakebot.execute.events import Callback, Event, EventLog
 from bakebot.execute.executor import Executor
 from bakebot.execute.policy import FULL, PAPER
+from bakebot.execute.timeline import Timeline
 from bakebot.kitchen import Action, Kind
 from bakebot.plan.motion import PyperplanPlanner
 from bakebot.plan.primitives import PRIMITIVES
@@ -169,3 +170,13 @@ def test_full_recovery_tries_another_grasp_position_after_a_blocked_one() -> Non
                     if policy is FULL:
                         assert after["args"][2] != before["args"][2]
     assert seen["full"] >= 1
+
+
+def test_timeline_observer_rebuilds_the_steps_and_draws(tmp_path: Path) -> None:
+    timeline = Timeline()
+    report = executor(4, load_fault_profile("paper"), FULL, observers=[timeline]).run()
+    rebuilt = timeline.records()
+    assert [(r.index, r.start, r.end, r.outcome) for r in rebuilt] == [
+        (s.index, s.start, s.end, s.outcome) for s in report.steps
+    ]
+    assert timeline.draw(tmp_path / "t.png").stat().st_size > 1000

@@ -21,7 +21,7 @@ from bakebot.execute import planning as P
 from bakebot.execute.events import Event, Observer
 from bakebot.execute.report import RunReport
 from bakebot.execute.session import RunOptions, baking_plan, prepare, read_options, resume
-from bakebot.execute.timeline import draw_timeline
+from bakebot.execute.timeline import Timeline
 from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, TrialSummary, compare, trials
 from bakebot.robot.world import World
 
@@ -191,6 +191,8 @@ def run_cmd(
             executor = resume(action_plan, run_dir, the_partner, observers)
         else:
             executor = prepare(action_plan, options, the_partner, observers, run_dir, plan=plan)
+        timeline = Timeline(executor.log)
+        executor.observers.append(timeline)
         live.progress.update(live.task, completed=executor.position)
         with live:
             report = executor.run()
@@ -203,13 +205,13 @@ def run_cmd(
         raise typer.Exit(2) from None
     finally:
         signal.signal(signal.SIGTERM, previous)
-    _finish(report, run_dir, console, as_json)
+    _finish(report, timeline, run_dir, console, as_json)
     raise typer.Exit(0 if report.finished else 1)
 
 
-def _finish(report: RunReport, run_dir: Path, console: Console, as_json: bool) -> None:
+def _finish(report: RunReport, timeline: Timeline, run_dir: Path, console: Console, as_json: bool) -> None:
     ckpt.write_json_atomic(run_dir / REPORT, report.to_json())
-    draw_timeline(report.steps, run_dir / TIMELINE, title=f"{report.title} (seed {report.seed})")
+    timeline.draw(run_dir / TIMELINE, title=f"{report.title} (seed {report.seed})")
     if as_json:
         sys.stdout.write(json.dumps(report.to_json(), indent=1, sort_keys=True) + "\n")
         return

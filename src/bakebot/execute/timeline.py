@@ -1,11 +1,46 @@
-"""The run as a Gantt chart: one bar per baking primitive over simulated time, failures marked."""
+"""The run as a Gantt chart: one bar per baking primitive over simulated time, failures marked.
+
+:class:`Timeline` is an observer: attach it to an executor (seeded with the log of a
+resumed run) and :meth:`Timeline.draw` the chart at the end; :func:`draw_timeline` draws
+it from the step records of a report.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
+from bakebot.execute.events import Event, Observer
 from bakebot.execute.report import DONE, HUMAN, StepRecord
+
+
+class Timeline(Observer):
+    """Collects the events of a run and draws them."""
+
+    def __init__(self, events: Iterable[Event] = ()) -> None:
+        self.events: list[Event] = list(events)
+
+    def notify(self, event: Event) -> None:
+        self.events.append(event)
+
+    def records(self) -> list[StepRecord]:
+        """One record per baking primitive seen, rebuilt from the events."""
+        out: dict[int, StepRecord] = {}
+        for e in self.events:
+            if e.step is None:
+                continue
+            if e.kind == "step-start":
+                out[e.step] = StepRecord(e.step, str(e.data.get("kind", "")), str(e.data.get("action", "")),
+                                         str(e.data.get("sentence", "")), e.clock)
+            elif e.step in out and e.kind == "motion" and e.data.get("status") != "success":
+                out[e.step].failures.append({"status": e.data.get("status"), "clock": e.clock})
+            elif e.step in out and e.kind == "step-end":
+                out[e.step].end = e.clock
+                out[e.step].outcome = str(e.data.get("outcome", ""))
+        return [out[k] for k in sorted(out)]
+
+    def draw(self, path: str | Path, title: str = "") -> Path:
+        return draw_timeline(self.records(), path, title)
 
 _COLOURS = {DONE: "#4c8c4a", HUMAN: "#d9a441"}
 
