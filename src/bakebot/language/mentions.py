@@ -27,6 +27,21 @@ _UNITS = frozenset(
 )
 
 
+#: heads that name a form rather than a food: "cocoa" names ``cocoa-powder``
+GENERIC_HEADS = frozenset(
+    stem(w)
+    for w in "powder extract juice chips chip sauce oil cheese zest leaves seeds flakes paste syrup pieces".split()
+)
+#: words of an id that describe rather than name the food
+DESCRIPTORS = frozenset(
+    stem(w)
+    for w in (
+        "unsweetened unsalted salted large small medium fresh freshly granulated packed pure kosher fine extra "
+        "virgin organic room temperature softened melted cold warm whole plain raw allpurpose"
+    ).split()
+)
+
+
 @dataclass(frozen=True, slots=True)
 class IngredientWords:
     """The words an ingredient is known by."""
@@ -40,6 +55,21 @@ class IngredientWords:
     @property
     def head(self) -> str:
         return self.id_stems[-1] if self.id_stems else ""
+
+    @property
+    def core(self) -> tuple[str, ...]:
+        """The id without its descriptive words ("unsweetened-cocoa-powder" -> cocoa powder)."""
+        core = tuple(s for s in self.id_stems if s not in DESCRIPTORS)
+        return core or self.id_stems
+
+    @property
+    def heads(self) -> frozenset[str]:
+        """The head noun, and the food before a generic head ("cocoa" of cocoa powder)."""
+        out = {self.head}
+        core = self.core
+        if len(core) > 1 and core[-1] in GENERIC_HEADS:
+            out.add(core[-2])
+        return frozenset(out)
 
 
 def ingredient_words(iid: str, line: str) -> IngredientWords:
@@ -66,12 +96,15 @@ def _matches(words: IngredientWords, stems: list[str]) -> list[tuple[int, int, i
     out: list[tuple[int, int, int]] = []
     ids = words.id_stems
     n = len(ids)
-    if n:
-        for i in range(len(stems) - n + 1):
-            if tuple(stems[i : i + n]) == ids:
-                out.append((i, n, _STRENGTH[FULL]))
+    for full in {ids, words.core}:
+        k = len(full)
+        if k:
+            for i in range(len(stems) - k + 1):
+                if tuple(stems[i : i + k]) == full:
+                    out.append((i, k, _STRENGTH[FULL]))
+    heads = words.heads
     for i, s in enumerate(stems):
-        if n > 1 and s == words.head:
+        if n > 1 and s in heads:
             out.append((i, 1, _STRENGTH[HEAD]))
         elif n > 1 and s in ids[:-1]:
             out.append((i, 1, _STRENGTH[MODIFIER]))

@@ -28,7 +28,8 @@ def normalise(text: str) -> str:
     """Lower case, with typographic quotes, dashes and fractions made plain."""
     t = text.lower()
     for a, b in (("’", "'"), ("‘", "'"), ("–", "-"), ("—", "-"), ("½", " 1/2"), ("¼", " 1/4"), ("¾", " 3/4"),
-                 ("⅓", " 1/3"), ("⅔", " 2/3"), ("º", "°"), ("˚", "°")):
+                 ("⅓", " 1/3"), ("⅔", " 2/3"), ("º", "°"), ("˚", "°"), ("all-purpose", "allpurpose"),
+                 ("all purpose", "allpurpose")):
         t = t.replace(a, b)
     return t
 
