@@ -103,8 +103,12 @@ class Robot(Protocol):
     def execute(self, operator: str, args: tuple[str, ...], params: Mapping[str, Any] | None = None) -> Outcome:
         """Run one motion primitive (a ground operator of the domain) with its parameters.
 
-        ``params`` carries what the symbolic plan leaves open, e.g. ``{"grasp": "6"}``, the
-        o'clock position of a bowl grasp.
+        ``params`` carries what the symbolic plan leaves open: ``grasp`` (the o'clock
+        position, ``"6"``, of a ``grasp-rim``; an ingredient bowl's grasp position is an
+        argument), ``temperature`` (degrees Fahrenheit, for ``set-oven``) and ``minutes``
+        (for ``bake-pan`` and ``wait``). A motion the robot cannot run at all (an unknown
+        operator, a wrong number of arguments, an object it does not know) is a failure
+        with the cause ``unknown-operator``, not an exception.
         """
         ...
 

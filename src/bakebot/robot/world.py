@@ -273,6 +273,9 @@ def transition(
     handler = _HANDLERS.get(operator)
     if handler is None:
         return _fail(world, 0.0, f"no motion primitive {operator!r} on this robot", "unknown-operator")
+    problem = _malformed(world, operator, args)
+    if problem:
+        return _fail(world, 0.0, problem, "unknown-operator")
     result = handler(world, args, params)
     if isinstance(result, str):
         cause = "precondition"
@@ -287,6 +290,19 @@ def transition(
 
 
 Result = World | str
+
+
+def _malformed(world: World, operator: str, args: tuple[str, ...]) -> str | None:
+    """Why ``operator(args)`` is not a motion this kitchen can run (wrong arity, unknown object)."""
+    types = N.OPERATORS[operator][0]
+    if len(args) != len(types):
+        return f"{operator} takes {len(types)} arguments ({', '.join(types)}), got {len(args)}"
+    known = {"arm": set(N.ARMS), "pos": set(N.POSITIONS), "bowl": set(dict(world.bowls)), "mixer": {N.MIXER},
+             "pan": {N.PAN}, "spatula": {N.SPATULA}, "oven": {N.OVEN}, "location": {N.TABLE, N.OVEN_FRONT}}
+    for arg, typ in zip(args, types, strict=True):
+        if arg not in known.get(typ, set()):
+            return f"{operator}: {arg!r} is no {typ} of this kitchen"
+    return None
 
 
 def _need_free(world: World, arm: str) -> str | None:
