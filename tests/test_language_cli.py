@@ -1,0 +1,160 @@
+"""``bakebot train``, ``parse`` and ``evaluate`` on the bundled recipe and the fixture corpora."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from bakebot.cli import app, main
+from bakebot.corpus import load_recipe
+from bakebot.language import Grounder
+
+ROOT = Path(__file__).parents[1]
+BUNDLED = ROOT / "src" / "bakebot" / "data" / "recipes" / "afghan-biscuits.txt"
+FIXTURES = Path(__file__).parent / "fixtures" / "language"
+CORPUS = FIXTURES / "bakebot"
+SPLIT_FILE = CORPUS / "fork-cookies.json"  # its sentences split at a semicolon
+
+runner = CliRunner()
+
+
+def invoke(*args: str) -> tuple[int, str]:
+    result = runner.invoke(app, [str(a) for a in args], catch_exceptions=False)
+    return result.exit_code, result.stdout
+
+
+def fails(capsys: pytest.CaptureFixture[str], *args: str) -> str:
+    """Run the console entry point; expect exit 2 and return its one-line message."""
+    with pytest.raises(SystemExit) as e:
+        main([str(a) for a in args])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1, err
+    assert err.startswith("bakebot: ")
+    return err
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("model") / "model.json"
+    code, text = invoke("train", "--corpus", str(CORPUS), "-o", str(out))
+    assert code == 0, text
+    assert "wrote" in text and str(out) in text
+    return out
+
+
+def test_parse_the_bundled_recipe_as_json() -> None:
+    code, text = invoke("parse", str(BUNDLED), "--json")
+    assert code == 0
+    out = json.loads(text)
+    assert {"ingredients", "sentences", "actions"} <= set(out)
+    assert out["ingredients"] and all({"id", "text"} <= set(i) for i in out["ingredients"])
+    assert out["sentences"] and all({"text", "actions", "p"} <= set(s) for s in out["sentences"])
+    assert all(0.0 <= s["p"] <= 1.0 for s in out["sentences"])
+    flat = [a for s in out["sentences"] for a in s["actions"]]
+    assert out["actions"] == flat
+    ids = {i["id"] for i in out["ingredients"]}
+    poured = [a[len("pour(") : -1] for a in flat if a.startswith("pour(")]
+    assert set(poured) <= ids
+    assert len(poured) == len(set(poured))
+
+
+def test_parse_the_bundled_recipe_as_text() -> None:
+    code, text = invoke("parse", str(BUNDLED))
+    assert code == 0
+    assert text.splitlines()[0] == "Afghan Biscuits"
+    assert "p=" in text
+
+
+def test_parse_of_a_corpus_file_keeps_its_sentence_boundaries() -> None:
+    code, text = invoke("parse", str(SPLIT_FILE), "--json")
+    assert code == 0
+    out = json.loads(text)
+    assert [s["text"] for s in out["sentences"]] == [s.text for s in load_recipe(SPLIT_FILE).sentences]
+    assert [i["id"] for i in out["ingredients"]] == list(load_recipe(SPLIT_FILE).ingredient_ids)
+
+
+def test_train_writes_a_model_that_parse_uses(trained: Path) -> None:
+    model = Grounder.load(trained)
+    assert model.weights_
+    code, text = invoke("parse", str(BUNDLED), "--model", str(trained), "--json")
+    assert code == 0
+    out = json.loads(text)
+    assert len(out["sentences"]) == 6
+
+
+def test_train_with_paper_features(tmp_path: Path) -> None:
+    out = tmp_path / "paper.json"
+    code, text = invoke("train", "--corpus", str(FIXTURES / "bakebot-2012"), "--features", "paper", "-o", str(out))
+    assert code == 0, text
+    data = json.loads(out.read_text(encoding="utf-8"))
+    assert data["config"]["feature_set"] == "paper"
+    assert data["space"] == "paper-2012"
+
+
+def test_evaluate_prints_the_scores_as_json(trained: Path) -> None:
+    code, text = invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--json")
+    assert code == 0
+    out = json.loads(text)
+    for key in ("sentence_accuracy", "recipe_accuracy", "recipe_accuracy_gold_sentences", "coverage"):
+        assert 0.0 <= out[key] <= 1.0, key
+    assert out["recipes"] == 6
+    assert out["sentences"] == sum(len(load_recipe(p).sentences) for p in CORPUS.glob("*.json"))
+    assert out["sentence_accuracy"] >= 0.5  # it was trained on these very recipes
+
+
+def test_evaluate_as_text(trained: Path) -> None:
+    code, text = invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained))
+    assert code == 0
+    assert "sentence accuracy" in text
+
+
+def test_evaluate_segmentation_prints_f1() -> None:
+    code, text = invoke("evaluate", "--segmentation", "--corpus", str(CORPUS))
+    assert code == 0
+    assert "F1" in text
+
+
+def test_an_unreadable_recipe_file_exits_2_with_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    junk = tmp_path / "junk.txt"
+    junk.write_bytes(b"\xff\xfe\x00\x01\x02")
+    assert str(junk) in fails(capsys, "parse", str(junk))
+
+
+def test_a_missing_recipe_file_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    missing = tmp_path / "missing.txt"
+    assert str(missing) in fails(capsys, "parse", str(missing))
+
+
+def test_a_missing_model_file_exits_2_naming_it(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    missing = tmp_path / "no" / "model.json"
+    assert str(missing) in fails(capsys, "parse", str(BUNDLED), "--model", str(missing))
+    assert str(missing) in fails(capsys, "evaluate", "--corpus", str(CORPUS), "--model", str(missing))
+
+
+def test_a_broken_model_file_exits_2_naming_it(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    broken = tmp_path / "broken.json"
+    broken.write_text("{ not json", encoding="utf-8")
+    assert str(broken) in fails(capsys, "parse", str(BUNDLED), "--model", str(broken))
+
+
+def test_train_on_a_folder_without_labelled_recipes_exits_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert str(tmp_path) in fails(capsys, "train", "--corpus", str(tmp_path), "-o", str(tmp_path / "m.json"))
+    assert not (tmp_path / "m.json").exists()
+
+
+@pytest.mark.slow
+def test_evaluate_the_shipped_model_on_the_dev_corpus(corpus_root: Path) -> None:
+    dev = corpus_root / "bakebot" / "dev"
+    if not dev.is_dir():
+        pytest.skip(f"no dev corpus at {dev}")
+    code, text = invoke("evaluate", "--corpus", str(dev), "--json")
+    assert code == 0
+    out = json.loads(text)
+    assert 0.0 <= out["sentence_accuracy"] <= 1.0
+    assert out["recipes"] > 0

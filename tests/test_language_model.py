@@ -1,0 +1,321 @@
+"""The Grounder estimator: validation, deterministic fits, prediction, model files, both feature sets."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from bakebot.corpus import CorpusRecipe, load_corpus
+from bakebot.errors import BakebotError, ModelError
+from bakebot.kitchen import PAPER_2012, Kind, run
+from bakebot.language import Grounder, code_hash, data_hash
+from bakebot.language.model import lenient_states
+
+FIXTURES = Path(__file__).parent / "fixtures" / "language"
+
+
+def _recipes(folder: str) -> list[CorpusRecipe]:
+    res = load_corpus([FIXTURES / folder], check=True)
+    assert not res.errors, res.errors
+    return res.recipes
+
+
+@pytest.fixture(scope="module")
+def recipes() -> list[CorpusRecipe]:
+    return _recipes("bakebot")
+
+
+@pytest.fixture(scope="module")
+def legacy() -> list[CorpusRecipe]:
+    return _recipes("bakebot-2012")
+
+
+@pytest.fixture(scope="module")
+def fitted(recipes: list[CorpusRecipe]) -> Grounder:
+    return Grounder(feature_set="full", random_state=0).fit(recipes)
+
+
+@pytest.fixture(scope="module")
+def fitted_paper(recipes: list[CorpusRecipe]) -> Grounder:
+    return Grounder(feature_set="paper", random_state=0).fit(recipes)
+
+
+def _ings(r: CorpusRecipe) -> list[tuple[str, str]]:
+    return [(i.id, i.text) for i in r.ingredients]
+
+
+def gold_hits(model: Grounder, recipes: list[CorpusRecipe]) -> tuple[int, int]:
+    hits = total = 0
+    for r in recipes:
+        for i, (state, _ok) in enumerate(lenient_states(r)):
+            best = model.predict_sentence(r.sentences[i].text, _ings(r), state, r.space)[0]
+            hits += best.actions == r.gold(i)
+            total += 1
+    return hits, total
+
+
+# -- the constructor ----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("name", "value"),
+    [
+        ("feature_set", "fancy"),
+        ("beam_width", 0),
+        ("depth", 0),
+        ("max_depth", 0),
+        ("recipe_beam", 0),
+        ("rounds", 0),
+        ("negatives", 0),
+        ("l2", -0.1),
+    ],
+)
+def test_constructor_errors_name_the_parameter(name: str, value: object) -> None:
+    with pytest.raises(ModelError, match=name):
+        Grounder(**{name: value})  # type: ignore[arg-type]
+
+
+def test_the_defaults_are_valid_and_config_round_trips() -> None:
+    g = Grounder()
+    assert Grounder(**g.config()).config() == g.config()
+
+
+def test_predicting_before_fit_raises_model_error() -> None:
+    with pytest.raises(ModelError, match="not trained"):
+        Grounder().predict(["Mix."], [("butter", "1 cup butter")])
+
+
+def test_fit_without_labelled_sentences_raises_model_error(recipes: list[CorpusRecipe]) -> None:
+    with pytest.raises(ModelError):
+        Grounder().fit([])
+
+
+def test_fit_refuses_two_action_spaces_at_once(recipes: list[CorpusRecipe], legacy: list[CorpusRecipe]) -> None:
+    with pytest.raises(ModelError, match="action spaces"):
+        Grounder().fit([*recipes, *legacy])
+
+
+# -- fitting ------------------------------------------------------------------------------
+
+
+def test_fit_is_deterministic(recipes: list[CorpusRecipe]) -> None:
+    one = Grounder(feature_set="full", random_state=3, rounds=1).fit(recipes[:3])
+    two = Grounder(feature_set="full", random_state=3, rounds=1).fit(recipes[:3])
+    assert one.weights_
+    assert one.weights_ == two.weights_
+    assert one.training_ == two.training_
+
+
+def test_fit_returns_the_estimator_and_records_training(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:
+    assert fitted.weights_
+    n = sum(len(r.sentences) for r in recipes)
+    assert fitted.training_["sentences"] == n
+    assert fitted.training_["rounds"]
+
+
+def test_fitted_model_reproduces_most_of_its_training_gold(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:
+    hits, total = gold_hits(fitted, recipes)
+    assert hits >= 0.8 * total, f"{hits}/{total}"
+
+
+def test_paper_features_train_and_predict(fitted_paper: Grounder, recipes: list[CorpusRecipe]) -> None:
+    assert fitted_paper.feature_set == "paper"
+    assert fitted_paper.weights_
+    hits, total = gold_hits(fitted_paper, recipes)
+    assert hits >= 0.3 * total, f"{hits}/{total}"
+    r = recipes[0]
+    path = fitted_paper.predict([s.text for s in r.sentences], _ings(r))
+    run(r.initial_state(), [a for acts in path.steps for a in acts], fitted_paper.space_)
+
+
+def test_full_features_beat_or_match_paper_features_on_training_data(
+    fitted: Grounder, fitted_paper: Grounder, recipes: list[CorpusRecipe]
+) -> None:
+    assert gold_hits(fitted, recipes)[0] >= gold_hits(fitted_paper, recipes)[0]
+
+
+def test_predict_gives_one_step_per_sentence_and_valid_actions(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:
+    for r in recipes:
+        texts = [s.text for s in r.sentences]
+        path = fitted.predict(texts, _ings(r))
+        assert len(path.steps) == len(texts) == len(path.probs)
+        assert run(r.initial_state(), [a for acts in path.steps for a in acts], r.space) == path.state
+
+
+def test_training_on_the_2012_format_predicts_in_the_paper_2012_space(legacy: list[CorpusRecipe]) -> None:
+    assert {r.language for r in legacy} == {"bakebot-2012"}
+    model = Grounder(random_state=0).fit(legacy)
+    assert model.space_ is PAPER_2012
+    for r in legacy:
+        path = model.predict([s.text for s in r.sentences], _ings(r))
+        flat = [a for acts in path.steps for a in acts]
+        assert {a.kind for a in flat} <= set(PAPER_2012.kinds)
+        run(r.initial_state(), flat, PAPER_2012)
+    hits, total = gold_hits(model, legacy)
+    assert hits >= total // 2, f"{hits}/{total}"
+
+
+# -- model files --------------------------------------------------------------------------
+
+
+def test_save_load_round_trip_predicts_the_same(fitted: Grounder, recipes: list[CorpusRecipe], tmp_path: Path) -> None:
+    path = tmp_path / "model.json"
+    fitted.save(path, data_hash(recipes))
+    loaded = Grounder.load(path)
+    assert loaded.config() == fitted.config()
+    assert loaded.space_ == fitted.space_
+    for r in recipes:
+        texts = [s.text for s in r.sentences]
+        assert loaded.predict(texts, _ings(r)).steps == fitted.predict(texts, _ings(r)).steps
+        state = r.initial_state()
+        # the file keeps weights to 6 decimals: the best candidate and its probability survive
+        a = fitted.predict_sentence(texts[1], _ings(r), state)[0]
+        b = loaded.predict_sentence(texts[1], _ings(r), state)[0]
+        assert a.actions == b.actions
+        assert a.p == pytest.approx(b.p, abs=1e-4)
+
+
+def test_the_model_file_holds_config_space_and_hashes(
+    fitted: Grounder, recipes: list[CorpusRecipe], tmp_path: Path
+) -> None:
+    path = tmp_path / "model.json"
+    fitted.save(path, data_hash(recipes))
+    data = json.loads(path.read_text(encoding="utf-8"))
+    assert data["config"] == fitted.config()
+    assert data["space"] == fitted.space_.name == "extended"
+    assert data["data_hash"] == data_hash(recipes)
+    assert data["code_hash"] == code_hash()
+    assert data["weights"]
+    loaded = Grounder.load(path)
+    assert loaded.training_["data_hash"] == data_hash(recipes)
+    assert loaded.training_["code_hash"] == code_hash()
+
+
+def test_data_hash_follows_the_labels_not_the_file_order(recipes: list[CorpusRecipe]) -> None:
+    assert data_hash(recipes) == data_hash(list(reversed(recipes)))
+    assert data_hash(recipes) != data_hash(recipes[1:])
+    r = recipes[0]
+    relabelled = CorpusRecipe(r.id, r.title, r.ingredients, r.instructions, r.sentences[:-1], r.language)
+    assert data_hash([relabelled, *recipes[1:]]) != data_hash(recipes)
+
+
+def test_code_hash_is_stable() -> None:
+    assert code_hash() == code_hash()
+    assert len(code_hash()) == 16
+
+
+def test_loading_a_missing_model_file_names_the_path(tmp_path: Path) -> None:
+    path = tmp_path / "nowhere" / "model.json"
+    with pytest.raises(ModelError, match="nowhere") as e:
+        Grounder.load(path)
+    assert str(path) in str(e.value)
+
+
+GOOD: dict[str, object] = {"format": 1, "config": {}, "space": "extended", "weights": {"x": 1.0}}
+
+
+@pytest.mark.parametrize(
+    ("name", "content"),
+    [
+        ("not-json", "{ nope"),
+        ("a-list", "[1, 2]"),
+        ("wrong-format", json.dumps({**GOOD, "format": 99})),
+        ("no-weights", json.dumps({k: v for k, v in GOOD.items() if k != "weights"})),
+        ("unknown-option", json.dumps({**GOOD, "config": {"colour": "red"}})),
+        ("unknown-space", json.dumps({**GOOD, "space": "moon"})),
+        ("config-a-list", json.dumps({**GOOD, "config": [1]})),
+    ],
+)
+def test_loading_a_bad_model_file_raises_model_error_with_the_path(tmp_path: Path, name: str, content: str) -> None:
+    path = tmp_path / f"{name}.json"
+    path.write_text(content, encoding="utf-8")
+    with pytest.raises(ModelError) as e:
+        Grounder.load(path)
+    assert str(path) in str(e.value)
+
+
+def test_loading_binary_junk_raises_model_error(tmp_path: Path) -> None:
+    path = tmp_path / "junk.json"
+    path.write_bytes(b"\xff\xfe\x00\x81")
+    with pytest.raises(ModelError, match="junk.json"):
+        Grounder.load(path)
+
+
+def test_a_good_minimal_model_file_loads(tmp_path: Path) -> None:
+    path = tmp_path / "tiny.json"
+    path.write_text(json.dumps(GOOD), encoding="utf-8")
+    model = Grounder.load(path)
+    assert model.weights_ == {"x": 1.0}
+
+
+@pytest.mark.parametrize(
+    ("name", "content"),
+    [
+        pytest.param("no-config", {k: v for k, v in GOOD.items() if k != "config"},
+                     marks=pytest.mark.xfail(strict=True, reason="Grounder.load: KeyError 'config'")),
+        pytest.param("bad-option-value", {**GOOD, "config": {"beam_width": 0}},
+                     marks=pytest.mark.xfail(strict=True, reason="Grounder.load: the ModelError of __post_init__ "
+                                             "does not name the file")),
+        pytest.param("weights-a-list", {**GOOD, "weights": [1, 2]},
+                     marks=pytest.mark.xfail(strict=True, reason="Grounder.load: AttributeError on weights.items()")),
+        pytest.param("weight-not-a-number", {**GOOD, "weights": {"x": "heavy"}},
+                     marks=pytest.mark.xfail(strict=True, reason="Grounder.load: ValueError from float()")),
+    ],
+)
+def test_loading_a_malformed_model_file_raises_model_error_with_the_path(
+    tmp_path: Path, name: str, content: dict[str, object]
+) -> None:
+    path = tmp_path / f"{name}.json"
+    path.write_text(json.dumps(content), encoding="utf-8")
+    with pytest.raises(ModelError) as e:
+        Grounder.load(path)
+    assert str(path) in str(e.value)
+
+
+# -- odd input: returns or raises BakebotError ---------------------------------------------
+
+
+def _returns_or_raises_bakebot_error(call: object) -> object:
+    try:
+        return call()  # type: ignore[operator]
+    except BakebotError:
+        return None
+
+
+def test_a_recipe_whose_ingredients_the_text_never_names(fitted: Grounder) -> None:
+    ings = [("saffron", "1 pinch saffron"), ("quinces", "3 quinces")]
+    texts = ["Preheat the oven to 350 degrees.", "Mix everything well.", "Bake 20 minutes.", "Sing to it."]
+    path = _returns_or_raises_bakebot_error(lambda: fitted.predict(texts, ings))
+    if path is not None:
+        assert len(path.steps) == len(texts)  # type: ignore[attr-defined]
+
+
+def test_a_sentence_of_two_thousand_words(fitted: Grounder) -> None:
+    words = ("stir the butter and sugar then bake at 350 for 10 minutes and wait " * 150).split()[:2000]
+    ings = [("butter", "1 cup butter"), ("sugar", "1 cup sugar")]
+    path = _returns_or_raises_bakebot_error(lambda: fitted.predict([" ".join(words)], ings))
+    if path is not None:
+        assert len(path.steps) == 1  # type: ignore[attr-defined]
+
+
+def test_an_ingredient_list_of_a_hundred_lines(fitted: Grounder) -> None:
+    ings = [(f"thing-{n}", f"1 cup thing number {n}") for n in range(100)]
+    texts = ["Combine all the ingredients in a bowl.", "Bake at 350 for 10 minutes."]
+    path = _returns_or_raises_bakebot_error(lambda: fitted.predict(texts, ings))
+    if path is not None:
+        assert len(path.steps) == 2  # type: ignore[attr-defined]
+
+
+def test_an_empty_sentence_list(fitted: Grounder) -> None:
+    path = _returns_or_raises_bakebot_error(lambda: fitted.predict([], [("butter", "1 cup butter")]))
+    if path is not None:
+        assert path.steps == ()  # type: ignore[attr-defined]
+
+
+def test_empty_and_punctuation_only_sentences(fitted: Grounder) -> None:
+    path = _returns_or_raises_bakebot_error(lambda: fitted.predict(["", "...", "!!"], [("butter", "1 cup butter")]))
+    if path is not None:
+        assert len(path.steps) == 3  # type: ignore[attr-defined]
+        assert not any(a.kind is Kind.POUR for acts in path.steps for a in acts)  # type: ignore[attr-defined]
