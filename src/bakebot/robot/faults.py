@@ -37,7 +37,8 @@ from typing import Any
 
 from bakebot.errors import ConfigError
 from bakebot.robot.interface import Atom, DetectedObject, Outcome, Robot, Status
-from bakebot.robot.sim import Disturbable, _rng_state, _set_rng_state
+from bakebot.robot.rng import rng_state, set_rng_state
+from bakebot.robot.sim import Disturbable
 
 SEVERITIES = ("minor", "serious")
 EFFECTS = ("lose-time", "spill", "batter-off", "drop")
@@ -149,10 +150,10 @@ class FaultInjector:
 
     def snapshot(self) -> dict[str, Any]:
         inner = getattr(self.robot, "snapshot", None)
-        return {"robot": inner() if inner is not None else None, "faults_rng": _rng_state(self.rng)}
+        return {"robot": inner() if inner is not None else None, "faults_rng": rng_state(self.rng)}
 
     def restore(self, data: Mapping[str, Any]) -> None:
         inner = getattr(self.robot, "restore", None)
         if inner is not None and data.get("robot") is not None:
             inner(data["robot"])
-        _set_rng_state(self.rng, data["faults_rng"])
+        set_rng_state(self.rng, data["faults_rng"])

@@ -19,6 +19,7 @@ from bakebot.errors import ConfigError
 from bakebot.robot import world as W
 from bakebot.robot.interface import Atom, DetectedObject, Outcome
 from bakebot.robot.perception import perceive
+from bakebot.robot.rng import rng_state, set_rng_state
 
 
 @runtime_checkable
@@ -88,20 +89,11 @@ class SimulatedRobot:
     def snapshot(self) -> dict[str, Any]:
         return {
             "world": self.world.to_json(),
-            "rng": _rng_state(self.rng),
+            "rng": rng_state(self.rng),
             "belief": [[o.name, o.x, o.y, o.radius, o.detections] for o in self._belief.values()],
         }
 
     def restore(self, data: Mapping[str, Any]) -> None:
         self.world = W.World.from_json(data["world"])
-        _set_rng_state(self.rng, data["rng"])
+        set_rng_state(self.rng, data["rng"])
         self._belief = {n: DetectedObject(n, x, y, r, d) for n, x, y, r, d in data["belief"]}
-
-
-def _rng_state(rng: random.Random) -> list[Any]:
-    version, internal, gauss = rng.getstate()
-    return [version, list(internal), gauss]
-
-
-def _set_rng_state(rng: random.Random, state: Sequence[Any]) -> None:
-    rng.setstate((state[0], tuple(state[1]), state[2]))
