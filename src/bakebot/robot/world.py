@@ -12,7 +12,6 @@ what the world does when something goes wrong (used by the fault injector), and
 
 from __future__ import annotations
 
-import math
 import random
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
@@ -629,10 +628,6 @@ def assist(world: World, goal: Iterable[Atom], minutes: float) -> World:
         elif name == "base-at":
             world = replace(world, base=atom[1])
     return world
-
-
-def distance(a: Placement, b: Placement) -> float:
-    return math.hypot(a.x - b.x, a.y - b.y)
 
 
 __all__ = ["Durations", "World", "assist", "disturb", "predicates", "transition"]
