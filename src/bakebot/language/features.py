@@ -87,6 +87,7 @@ class SentenceFeatures:
     words: dict[str, IngredientWords] = field(init=False)
     twins: dict[str, tuple[str, ...]] = field(init=False)
     classes: tuple[str, ...] = field(init=False)
+    uncovered_words: tuple[str, ...] = field(init=False)
     bigrams: tuple[str, ...] = field(init=False)
     mentioned: list[tuple[int, str]] = field(init=False)
     n_mixwords: int = field(init=False)
@@ -119,6 +120,7 @@ class SentenceFeatures:
         free = {s for i, s in enumerate(stems) if i not in covered}
         self.classes = tuple(c for c, words in WORD_CLASSES.items() if free & words)
         self.n_waitwords = sum(s in WORD_CLASSES["wait"] for s in stems)
+        self.uncovered_words = tuple(sorted(free & WORD_CLASSES["uncovered"]))
         self.mentioned = sorted(
             (m.position, iid) for iid, m in self.mentions.items() if m.kind != NONE and m.position is not None
         )
@@ -179,10 +181,14 @@ class SentenceFeatures:
             if anchor is not None:
                 low = ctx.anchor
                 skipped = sum(1 for p, i in self.mentioned if low < p < anchor and i in state.unused)
+            lskip = -1
+            if list_index is not None:
+                lskip = min(2, sum(1 for u in state.unused if ctx.list_index < self.list_pos.get(u, -1) < list_index))
             extra = (
                 bool(twins) and any(t not in state.unused for t in twins),
                 min(skipped, 2),
                 anchor is not None and anchor in ctx.anchors_used,
+                lskip,
             )
         elif kind is Kind.WAIT:
             extra = (min(ctx.n_wait, 2),)
@@ -228,9 +234,11 @@ class SentenceFeatures:
             out.append(f"{k}|ord={order}")
             out.append(f"{k}|ord={order}|prev={prev}")
         if action.kind is Kind.POUR:
-            twin, skipped, samepos = extra
+            twin, skipped, samepos, lskip = extra
             out += self._pour(str(action.arg), prev, order, twin)
             out += [f"pour|skip={skipped}", f"pour|skip={skipped}|ord={order}", f"pour|samepos={samepos}"]
+            if lskip >= 0:
+                out += [f"pour|lskip={lskip}", *(f"pour|lskip={lskip}|cue={c}" for c in self.cues)]
         elif action.kind is Kind.WAIT:
             out.append(f"wait|nth={extra[0]}|nw={_bucket(self.n_waitwords, 3)}|num={action.arg is not None}")
             out += self._numbered(action, used, ())
@@ -302,7 +310,7 @@ class SentenceFeatures:
         times_used = any(m.word_index in ctx.numbers_used for m in self.times)
         temps_used = any(m.word_index in ctx.numbers_used for m in self.temps)
         return (state.unused, ctx.prev, min(ctx.length, 6), times_used, temps_used, bool(state.bowl), state.mixed,
-                state.preheated)
+                state.preheated, ctx.n_human > 0, ctx.n_wait > 0, Kind.SCRAPE in ctx.seen)
 
     def stop_features(self, state: KitchenState, ctx: SeqContext) -> tuple[str, ...]:
         return self.stop_features_for(self.stop_key(state, ctx))
@@ -313,8 +321,14 @@ class SentenceFeatures:
         cached = self._stop_cache.get(key)
         if cached is not None:
             return cached
-        unused, prev, length, times_used, temps_used, bowl, mixed, preheated = key
+        unused, prev, length, times_used, temps_used, bowl, mixed, preheated, asked, waited, scraped = key
         out = [f"stop|prev={prev}", f"stop|len={length}"]
+        # what the sentence's words ask for that the sequence does not do
+        for flag, name in ((asked, "human"), (waited, "wait"), (scraped, "scrape")):
+            if not flag:
+                out += [f"stop|no{name}|cls={c}" for c in self.classes]
+                if name == "human":
+                    out += [f"stop|nohuman|w={w}" for w in self.uncovered_words]
         if length == 0:
             out += [f"empty|w={w}" for w in self.bow]
             out += [f"empty|cls={c}" for c in self.classes]

@@ -147,9 +147,11 @@ def find_mentions(tokens: tuple[Token, ...], ingredients: list[IngredientWords])
         pick = min(free, key=lambda m: (-m[2], m[0])) if free else best
         kind = {v: k for k, v in _STRENGTH.items()}[pick[2]]
         pos = pick[0]
-        pre = stems[pos - 1] if pos > 0 else "^"
-        if pre in STOPWORDS and pos > 1:
-            pre = stems[pos - 2]
+        back = pos - 1
+        while back >= 0 and (stems[back] in STOPWORDS or stems[back] in DESCRIPTORS or stems[back] in _UNITS
+                             or not stems[back].isalpha()) and pos - back < 5:
+            back -= 1
+        pre = stems[back] if back >= 0 else "^"
         out[w.id] = Mention(kind, pos, pre, shadowed, except_at is not None and pos > except_at)
     return out
 

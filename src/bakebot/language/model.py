@@ -286,11 +286,20 @@ class Grounder:
             raise ModelError(f"{p}: not a model file ({e})") from None
         if not isinstance(data, dict) or data.get("format") != MODEL_FORMAT or "weights" not in data:
             raise ModelError(f"{p}: not a BakeBot model file of format {MODEL_FORMAT}")
+        config = data.get("config")
+        if not isinstance(config, dict):
+            raise ModelError(f"{p}: the model file has no 'config' object")
         try:
-            model = cls(**data["config"])
-        except TypeError as e:
+            model = cls(**config)
+        except (TypeError, ModelError) as e:
             raise ModelError(f"{p}: bad config in model file: {e}") from None
-        model.weights_ = {str(k): float(v) for k, v in data["weights"].items()}
+        weights = data["weights"]
+        if not isinstance(weights, dict):
+            raise ModelError(f"{p}: 'weights' must be an object of feature names to numbers")
+        try:
+            model.weights_ = {str(k): float(v) for k, v in weights.items()}
+        except (TypeError, ValueError) as e:
+            raise ModelError(f"{p}: bad weight in model file: {e}") from None
         space = data.get("space", EXTENDED.name)
         if space not in SPACES:
             raise ModelError(f"{p}: unknown action space {space!r}; expected one of {', '.join(SPACES)}")

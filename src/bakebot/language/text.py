@@ -19,16 +19,21 @@ class Token:
     index: int
 
 
+#: stems read as another: the same food under another name
+SYNONYMS = {"confection": "powder", "yolk": "egg", "icing": "powder", "caster": "granul", "superfin": "granul"}
+
+
 @lru_cache(maxsize=65536)
 def stem(word: str) -> str:
-    return str(_STEMMER.stemWord(word))
+    s = str(_STEMMER.stemWord(word))
+    return SYNONYMS.get(s, s)
 
 
 def normalise(text: str) -> str:
     """Lower case, with typographic quotes, dashes and fractions made plain."""
     t = text.lower()
     for a, b in (("’", "'"), ("‘", "'"), ("–", "-"), ("—", "-"), ("½", " 1/2"), ("¼", " 1/4"), ("¾", " 3/4"),
-                 ("⅓", " 1/3"), ("⅔", " 2/3"), ("º", "°"), ("˚", "°"), ("all-purpose", "allpurpose"),
+                 ("⅓", " 1/3"), ("⅔", " 2/3"), ("º", "°"), ("˚", "°"), ("℉", "°f"), ("℃", "°c"), ("all-purpose", "allpurpose"),
                  ("all purpose", "allpurpose")):
         t = t.replace(a, b)
     return t
