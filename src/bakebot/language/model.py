@@ -12,6 +12,7 @@ hyperparameters; ``random_state`` orders the data.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import math
@@ -106,6 +107,7 @@ class Grounder:
     rounds: int = 3
     negatives: int = 30
     margin: float = 12.0
+    paper_negatives: bool = False
     random_state: int = 0
     weights_: dict[str, float] = field(default_factory=dict, repr=False)
     training_: dict[str, Any] = field(default_factory=dict, repr=False)
@@ -125,7 +127,7 @@ class Grounder:
     def config(self) -> dict[str, Any]:
         return {k: getattr(self, k) for k in (
             "feature_set", "beam_width", "depth", "max_depth", "recipe_beam", "l2", "rounds", "negatives",
-            "margin", "random_state")}
+            "margin", "paper_negatives", "random_state")}
 
     def depth_for(self, state: KitchenState) -> int:
         if self.feature_set == "paper":
@@ -196,7 +198,7 @@ class Grounder:
         return self
 
     def _negative(self, ex: Example, c: Candidate) -> bool:
-        if self.feature_set == "paper":
+        if self.paper_negatives:
             return c.state != ex.final  # the paper's negatives: a wrong final state
         return c.actions != ex.gold
 
@@ -351,6 +353,7 @@ def _optimise(
     return res.x, float(res.fun)
 
 
+@functools.lru_cache(maxsize=1)
 def code_hash() -> str:
     """A hash of the language code: a model trained by other code is stale."""
     h = hashlib.sha256()
