@@ -29,12 +29,17 @@ def stem(word: str) -> str:
     return SYNONYMS.get(s, s)
 
 
+_PLAIN = (
+    ("’", "'"), ("‘", "'"), ("–", "-"), ("—", "-"), ("½", " 1/2"), ("¼", " 1/4"), ("¾", " 3/4"), ("⅓", " 1/3"),
+    ("⅔", " 2/3"), ("º", "°"), ("˚", "°"), ("℉", "°f"), ("℃", "°c"), ("all-purpose", "allpurpose"),
+    ("all purpose", "allpurpose"),
+)
+
+
 def normalise(text: str) -> str:
     """Lower case, with typographic quotes, dashes and fractions made plain."""
     t = text.lower()
-    for a, b in (("’", "'"), ("‘", "'"), ("–", "-"), ("—", "-"), ("½", " 1/2"), ("¼", " 1/4"), ("¾", " 3/4"),
-                 ("⅓", " 1/3"), ("⅔", " 2/3"), ("º", "°"), ("˚", "°"), ("℉", "°f"), ("℃", "°c"), ("all-purpose", "allpurpose"),
-                 ("all purpose", "allpurpose")):
+    for a, b in _PLAIN:
         t = t.replace(a, b)
     return t
 
