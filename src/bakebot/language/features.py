@@ -90,6 +90,7 @@ class SentenceFeatures:
     uncovered_words: tuple[str, ...] = field(init=False)
     bigrams: tuple[str, ...] = field(init=False)
     mentioned: list[tuple[int, str]] = field(init=False)
+    pourable: frozenset[str] | None = field(init=False)
     n_mixwords: int = field(init=False)
     n_waitwords: int = field(init=False)
     _num_ctx: dict[int, tuple[str, ...]] = field(init=False)
@@ -130,6 +131,9 @@ class SentenceFeatures:
             self._num_ctx[m.word_index] = tuple(before[-3:])
         self._cache = {}
         self._stop_cache = {}
+        # Candidate generation: a sentence that names no group ("the dry ingredients", "the
+        # rest", "the mixture") pours only what it names; the model scores among those.
+        self.pourable = None if self.cues or self.paper else frozenset(i for _, i in self.mentioned)
 
     @property
     def paper(self) -> bool:

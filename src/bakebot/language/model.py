@@ -102,11 +102,11 @@ class Grounder:
     beam_width: int = 10
     depth: int = 7
     max_depth: int = 16
-    recipe_beam: int = 5
+    recipe_beam: int = 2
     l2: float = 0.3
     rounds: int = 3
     negatives: int = 30
-    margin: float = 12.0
+    margin: float = 8.0
     paper_negatives: bool = False
     random_state: int = 0
     weights_: dict[str, float] = field(default_factory=dict, repr=False)

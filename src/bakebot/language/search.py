@@ -15,7 +15,7 @@ import math
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass
 
-from bakebot.kitchen import Action, ActionSpace, KitchenState, actions
+from bakebot.kitchen import Action, ActionSpace, Kind, KitchenState, actions
 from bakebot.kitchen.state import _transition
 from bakebot.language.features import SentenceFeatures, SeqContext
 
@@ -79,6 +79,7 @@ def search_sentence(
     """
     temps = sf.temperature_values()
     mins = sf.minute_values()
+    pourable = sf.pourable
     Item = tuple[float, tuple[Action, ...], KitchenState, SeqContext]
     frontier: list[Item] = [(0.0, (), start, SeqContext())]
     done: dict[tuple[Action, ...], Candidate] = {}
@@ -95,6 +96,8 @@ def search_sentence(
             if d == depth:
                 continue
             for a in actions(state, space, temps, mins):
+                if pourable is not None and a.kind is Kind.POUR and a.arg not in pourable:
+                    continue
                 scored.append((score + cache.step(state, a, ctx), n, a))
         if not scored:
             break

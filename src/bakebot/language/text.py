@@ -20,7 +20,8 @@ class Token:
 
 
 #: stems read as another: the same food under another name
-SYNONYMS = {"confection": "powder", "yolk": "egg", "icing": "powder", "caster": "granul", "superfin": "granul"}
+SYNONYMS = {"confection": "powder", "yolk": "egg", "icing": "powder", "caster": "granul", "superfin": "granul",
+            "yoghurt": "yogurt"}
 
 
 @lru_cache(maxsize=65536)
