@@ -99,7 +99,7 @@ class Grounder:
     """
 
     feature_set: str = "full"
-    beam_width: int = 10
+    beam_width: int = 8
     depth: int = 7
     max_depth: int = 16
     recipe_beam: int = 2

@@ -11,6 +11,7 @@ sentences' log-probabilities (equation 1 of the paper).
 from __future__ import annotations
 
 import heapq
+import itertools
 import math
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass
@@ -40,8 +41,7 @@ class ScoreCache:
         self._stops: dict[Hashable, float] = {}
 
     def _sum(self, feats: tuple[str, ...]) -> float:
-        w = self.weights
-        return sum(w.get(f, 0.0) for f in feats)
+        return sum(map(self.weights.get, feats, itertools.repeat(0.0)))
 
     def step(self, state: KitchenState, action: Action, ctx: SeqContext) -> float:
         key = self.sf.step_key(state, action, ctx)
