@@ -201,9 +201,13 @@ def bench_cmd(
 ) -> None:
     """Parse time per recipe, training time, and how parse time grows with sentences and ingredients."""
     from bakebot.language.bench import bench
+    from bakebot.pipeline import gold_action_plan
+    from bakebot.plan.bench import bench_planner
 
-    result = bench(_load(_corpus_dirs(corpus, "bakebot/dev")), load_model(model), repeat=repeat,
+    recipes = _load(_corpus_dirs(corpus, "bakebot/dev"))
+    result = bench(recipes, load_model(model), repeat=repeat,
                    train_dirs=_corpus_dirs(None, "bakebot/train") if corpus is None else None)
+    result["motion_planner"] = bench_planner([gold_action_plan(r.path) for r in recipes], repeats=1)
     if as_json:
         typer.echo(json.dumps(result, indent=2))
         return
