@@ -15,7 +15,7 @@ RECIPE = str(demo_recipe(ext="json"))
 
 
 def test_plan_lists_primitives_and_motions() -> None:
-    result = CliRunner().invoke(app, ["plan", RECIPE])
+    result = CliRunner().invoke(app, ["plan", RECIPE, "--gold"])
     assert result.exit_code == 0, result.output
     assert "Afghan Biscuits (paper profile)" in result.output
     assert "(shake-bowl left bowl-cornflakes p12)" in result.output
@@ -25,7 +25,7 @@ def test_plan_lists_primitives_and_motions() -> None:
 def test_plan_json_dot_png(tmp_path: Path) -> None:
     dot, png = tmp_path / "plan.dot", tmp_path / "plan.png"
     result = CliRunner().invoke(
-        app, ["plan", RECIPE, "--profile", "extended", "--json", "--dot", str(dot), "--png", str(png)]
+        app, ["plan", RECIPE, "--gold", "--profile", "extended", "--json", "--dot", str(dot), "--png", str(png)]
     )
     assert result.exit_code == 0, result.output
     data = json.loads(result.output)

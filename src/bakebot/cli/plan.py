@@ -24,7 +24,9 @@ def plan_cmd(
     as_json: Annotated[bool, typer.Option("--json", help="print the plan as JSON")] = False,
     dot: Annotated[Path | None, typer.Option(help="write the state machine as Graphviz text")] = None,
     png: Annotated[Path | None, typer.Option(help="draw the state machine as a PNG")] = None,
-    gold: Annotated[bool, typer.Option(help="use the file's gold actions")] = True,
+    gold: Annotated[
+        bool, typer.Option("--gold", help="use a corpus file's gold actions instead of the language model")
+    ] = False,
 ) -> None:
     """Assemble, check and motion-plan a recipe's baking plan."""
     plan = assemble(action_plan(recipe, gold=gold), profile)
