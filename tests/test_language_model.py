@@ -253,15 +253,10 @@ def test_a_good_minimal_model_file_loads(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("name", "content"),
     [
-        pytest.param("no-config", {k: v for k, v in GOOD.items() if k != "config"},
-                     marks=pytest.mark.xfail(strict=True, reason="Grounder.load: KeyError 'config'")),
-        pytest.param("bad-option-value", {**GOOD, "config": {"beam_width": 0}},
-                     marks=pytest.mark.xfail(strict=True, reason="Grounder.load: the ModelError of __post_init__ "
-                                             "does not name the file")),
-        pytest.param("weights-a-list", {**GOOD, "weights": [1, 2]},
-                     marks=pytest.mark.xfail(strict=True, reason="Grounder.load: AttributeError on weights.items()")),
-        pytest.param("weight-not-a-number", {**GOOD, "weights": {"x": "heavy"}},
-                     marks=pytest.mark.xfail(strict=True, reason="Grounder.load: ValueError from float()")),
+        pytest.param("no-config", {k: v for k, v in GOOD.items() if k != "config"}),
+        pytest.param("bad-option-value", {**GOOD, "config": {"beam_width": 0}}),
+        pytest.param("weights-a-list", {**GOOD, "weights": [1, 2]}),
+        pytest.param("weight-not-a-number", {**GOOD, "weights": {"x": "heavy"}}),
     ],
 )
 def test_loading_a_malformed_model_file_raises_model_error_with_the_path(
