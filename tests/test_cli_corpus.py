@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from bakebot.cli import app
+from bakebot.cli import app, main
 
 FIXTURES = Path(__file__).parent / "fixtures" / "corpus"
 
@@ -61,11 +61,15 @@ def test_one_bad_file_never_stops_the_others(tmp_path: Path) -> None:
     ]
 
 
-def test_check_of_a_missing_path_is_a_usage_error(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.chdir(tmp_path)  # a short path keeps the message on one line of the error box
-    result = runner.invoke(app, ["corpus", "check", "missing"])
-    assert result.exit_code == 2
-    assert "missing: no such file or folder" in result.output
+def test_check_of_a_missing_path_is_one_line_and_status_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    missing = tmp_path / "missing"
+    with pytest.raises(SystemExit) as exit_info:
+        main(["corpus", "check", str(missing)])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err == f"bakebot: {missing}: no such file or folder\n"
 
 
 def test_stats_on_the_fixtures_skips_unreadable_files() -> None:

@@ -61,7 +61,4 @@ def stats_cmd(paths: Paths, as_json: Annotated[bool, typer.Option("--json")] = F
 
 
 def _files(paths: list[Path]) -> list[Path]:
-    try:
-        return list(corpus_files(paths))
-    except CorpusError as e:
-        raise typer.BadParameter(str(e)) from None
+    return list(corpus_files(paths))  # a missing path is a CorpusError: one line, status 2
