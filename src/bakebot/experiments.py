@@ -20,8 +20,6 @@ resumable cache of :mod:`bakebot.language.protocol`; an interrupted run resumes.
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -30,6 +28,7 @@ from typing import Any
 
 from bakebot.corpus import CorpusRecipe, default_corpus, is_unsupported, load_corpus
 from bakebot.errors import BakebotError
+from bakebot.files import write_text_atomic
 from bakebot.kitchen import Kind
 
 CURVE_SIZES = (1, 5, 10, 15, 20, 25, 30, 35, 40, 45)
@@ -304,20 +303,6 @@ _TITLES = {
 }
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def write_results(results: dict[str, Any], out_dir: Path) -> list[Path]:
     """Write ``results.json``, the two PNGs and ``RESULTS.md`` into ``out_dir``; returns their paths."""
     from bakebot.language.protocol import plot_learning_curve
@@ -328,9 +313,9 @@ def write_results(results: dict[str, Any], out_dir: Path) -> list[Path]:
     for png, metric in CURVE_METRICS.items():
         plot_learning_curve(results["learning_curve"], metric, out_dir / png, _TITLES[png])
         written.append(out_dir / png)
-    _write_atomic(out_dir / "results.json", json.dumps(results, indent=1, sort_keys=True) + "\n")
+    write_text_atomic(out_dir / "results.json", json.dumps(results, indent=1, sort_keys=True) + "\n")
     written.append(out_dir / "results.json")
-    _write_atomic(out_dir / "RESULTS.md", render_markdown(results))
+    write_text_atomic(out_dir / "RESULTS.md", render_markdown(results))
     written.append(out_dir / "RESULTS.md")
     return written
 

@@ -168,9 +168,9 @@ def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_
     if curve:
         c = learning_curve(recipes, n_splits=min(splits, 5) if splits == 20 else splits, seed=seed, cache=cache,
                            progress=progress)
-        from bakebot.language.model import write_atomic
+        from bakebot.files import write_text_atomic
 
-        write_atomic(out / "learning_curve.json", json.dumps(c, indent=2))
+        write_text_atomic(out / "learning_curve.json", json.dumps(c, indent=2))
         plot_learning_curve(c, "sentence_accuracy", out / "learning_curve_sentences.png",
                             "Instruction-level inference (paper Fig. 6)")
         plot_learning_curve(c, "recipe_accuracy", out / "learning_curve_recipes.png",

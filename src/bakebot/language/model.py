@@ -16,8 +16,6 @@ import functools
 import hashlib
 import json
 import math
-import os
-import tempfile
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,6 +28,7 @@ import scipy.sparse
 from bakebot import __version__
 from bakebot.corpus import CorpusRecipe
 from bakebot.errors import ModelError, PreconditionError
+from bakebot.files import write_text_atomic
 from bakebot.kitchen import EXTENDED, Action, ActionSpace, KitchenState, apply
 from bakebot.kitchen.state import SPACES, _transition
 from bakebot.language.features import FEATURE_SETS, SentenceFeatures, SeqContext
@@ -275,7 +274,7 @@ class Grounder:
         }
 
     def save(self, path: str | Path, data_hash: str | None = None) -> None:
-        write_atomic(Path(path), json.dumps(self.to_dict(data_hash), indent=0, sort_keys=True))
+        write_text_atomic(path, json.dumps(self.to_dict(data_hash), indent=0, sort_keys=True))
 
     @classmethod
     def load(cls, path: str | Path) -> Grounder:
@@ -375,18 +374,4 @@ def data_hash(recipes: Iterable[CorpusRecipe]) -> str:
     return h.hexdigest()[:16]
 
 
-def write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-__all__ = ["SPACES", "Example", "Grounder", "code_hash", "data_hash", "lenient_states", "math", "write_atomic"]
+__all__ = ["SPACES", "Example", "Grounder", "code_hash", "data_hash", "lenient_states", "math"]

@@ -21,8 +21,9 @@ import numpy as np
 
 from bakebot.corpus import CorpusRecipe
 from bakebot.errors import ModelError
+from bakebot.files import atomic_path, write_text_atomic
 from bakebot.language.evaluate import evaluate
-from bakebot.language.model import Grounder, code_hash, write_atomic
+from bakebot.language.model import Grounder, code_hash
 
 METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers")
 PAPER_FIGURES = {"sentence_accuracy_no_numbers": 0.49, "recipe_accuracy_no_numbers": 4 / 15}
@@ -96,7 +97,7 @@ def run_jobs(
             for job, res in zip(todo, pool.map(_run, todo), strict=True):
                 results[job.key()] = res
                 if cache is not None:
-                    write_atomic(cache / f"{job.key()}.json", json.dumps(res))
+                    write_text_atomic(cache / f"{job.key()}.json", json.dumps(res))
                 if progress:
                     progress(job, res)
     return results
@@ -182,8 +183,6 @@ def plot_learning_curve(curve: dict[str, Any], metric: str, path: Path, title: s
     ax.legend(loc="lower right")
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
     plt.close(fig)
-    os.replace(tmp, path)
