@@ -177,7 +177,7 @@ def run_cmd(
         the_partner = _partner(partner or options.partner, as_json)
         plan = baking_plan(action_plan, options.profile).validate()
     except BakebotError as e:
-        err.print(f"bakebot: {e}", markup=False, highlight=False)
+        err.print(f"bakebot: {e}", markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(2) from None
     console = Console(stderr=as_json)
     if not as_json:
@@ -201,7 +201,7 @@ def run_cmd(
                   f"  bakebot run --resume {run_dir}", markup=False, highlight=False)
         raise typer.Exit(130) from None
     except BakebotError as e:
-        err.print(f"bakebot: {e}", markup=False, highlight=False)
+        err.print(f"bakebot: {e}", markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(2) from None
     finally:
         signal.signal(signal.SIGTERM, previous)
@@ -247,7 +247,7 @@ def trials_cmd(
         else:
             summaries = {recovery: trials(plan, n, faults, recovery, seed, profile, processes)}
     except BakebotError as e:
-        Console(stderr=True).print(f"bakebot: {e}", markup=False, highlight=False)
+        Console(stderr=True).print(f"bakebot: {e}", markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(2) from None
     if as_json:
         data = {k: v.to_json() for k, v in summaries.items()} if compare_all else summaries[recovery].to_json()
