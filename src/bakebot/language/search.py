@@ -101,14 +101,17 @@ def search_sentence(
                 scored.append((score + cache.step(state, a, ctx), n, a))
         if not scored:
             break
-        best = heapq.nlargest(beam, scored, key=lambda t: t[0])  # stable: ties keep generation order
+        # stable: ties (to rounding) keep the order of generation, pours in list order first
+        best = heapq.nlargest(beam, scored, key=lambda t: round(t[0], 9))
         nxt: list[Item] = []
         for s, n, a in best:
             _, acts, state, ctx = frontier[n]
             anchor, list_index, number = sf.anchors(a)
             nxt.append((s, (*acts, a), _transition(state, a, space), ctx.after(a, anchor, list_index, number)))
         frontier = nxt
-    cands = sorted(done.values(), key=lambda c: -c.score)
+    # Equal scores (to rounding: sums in another order differ in the last bits) go to the
+    # shorter sequence: a repeated action that adds no feature is not preferred by noise.
+    cands = sorted(done.values(), key=lambda c: (-round(c.score, 9), len(c.actions)))
     top = cands[0].score
     weights = [math.exp(c.score - top) for c in cands]
     z = sum(weights)
