@@ -1,4 +1,4 @@
-"""The executor's view of the plan package (issue 5): baking steps, motion planning, the partner.
+"""The executor's view of the plan package: baking steps, motion planning, the partner.
 
 Everything the executor reads from a :class:`~bakebot.plan.BakingPlan`, a
 :class:`~bakebot.plan.BakingStep`, a :class:`~bakebot.plan.MotionStep` or a
