@@ -105,3 +105,25 @@ def test_dev_recipes_finish_with_the_scripted_partner(corpus_root: Path, tmp_pat
         code, out = run("run", str(path), "--partner", "auto", "--faults", "none", "--gold",
                         "--out", str(tmp_path / path.stem))
         assert code == 0, f"{path.name}: {out[-2000:]}"
+
+
+def test_dev_recipes_finish_from_the_models_actions(corpus_root: Path, tmp_path: Path) -> None:
+    """The main job as a user runs it: actions inferred by the shipped model, not the labels."""
+    dev = sorted((corpus_root / "bakebot" / "dev").glob("*.json"))
+    if not dev:
+        pytest.skip(f"no dev recipes under {corpus_root / 'bakebot' / 'dev'}")
+    for path in dev[1 :: max(1, len(dev) // 5)][:5]:
+        code, out = run("run", str(path), "--partner", "auto", "--faults", "none", "--json",
+                        "--out", str(tmp_path / path.stem))
+        assert code == 0, f"{path.name}: {out[-2000:]}"
+        assert (tmp_path / path.stem / "report.json").is_file()
+
+
+def test_the_bundled_text_recipe_cooks_from_the_models_actions(tmp_path: Path) -> None:
+    code, out = run("run", str(demo_recipe(ext="txt")), "--partner", "auto", "--out", str(tmp_path))
+    assert code == 0, out[-2000:]
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert report["outcome"] == "done"
+    assert [s["kind"] for s in report["steps"]] == [
+        "pour", "mix", "pour", "mix", "pour", "pour", "pour", "mix", "scrape", "preheat", "bake"
+    ]
