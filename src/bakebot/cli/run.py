@@ -16,6 +16,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 from rich.table import Table
 
 from bakebot.errors import BakebotError
+from bakebot.kitchen import format_actions
 from bakebot.execute import checkpoint as ckpt
 from bakebot.execute import planning as P
 from bakebot.execute.events import Event, Observer
@@ -26,6 +27,7 @@ from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUN
 from bakebot.robot.world import World
 
 REPORT = "report.json"
+LOW_P = 0.5  # sentences the model is less sure of are marked
 TIMELINE = "timeline.png"
 
 
@@ -121,6 +123,13 @@ def _show_kitchen(console: Console, action_plan: Any, plan: Any) -> None:
         table.add_row(item.name, ingredient, f"{item.x:+.2f}", f"{item.y:.2f}", f"{item.radius:.3f}",
                       lines.get(ingredient, ""))
     console.print(table)
+    read = Table(title="the recipe as read: sentence -> actions (p: the model's probability; ? below 0.5)")
+    for col in ("#", "sentence", "actions", "p"):
+        read.add_column(col)
+    for n, s in enumerate(action_plan.sentences, 1):
+        p = "gold" if s.p is None else f"{s.p:.2f}" + (" ?" if s.p < LOW_P else "")
+        read.add_row(str(n), s.text[:70], format_actions(s.actions), p)
+    console.print(read)
     steps = Table(title="the plan: baking primitives")
     for col in ("#", "primitive", "sentence"):
         steps.add_column(col)
