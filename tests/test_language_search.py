@@ -99,9 +99,12 @@ def test_probabilities_are_a_distribution_best_first(model: Grounder, index: int
     ps = [c.p for c in cands]
     assert all(0.0 <= p <= 1.0 for p in ps)
     assert math.isclose(sum(ps), 1.0, rel_tol=1e-9)
-    scores = [c.score for c in cands]
+    # best first; scores equal to rounding go to the shorter sequence
+    scores = [round(c.score, 9) for c in cands]
     assert scores == sorted(scores, reverse=True)
-    assert ps == sorted(ps, reverse=True)
+    for a, b in zip(cands, cands[1:], strict=False):
+        if round(a.score, 9) == round(b.score, 9):
+            assert len(a.actions) <= len(b.actions)
 
 
 def test_candidates_are_distinct_and_include_doing_nothing(model: Grounder) -> None:
