@@ -95,6 +95,8 @@ class Grounder:
 
     ``max_depth`` caps the search depth; the depth for a sentence is at least ``depth``
     and grows with the number of unused ingredients (a sentence may pour them all).
+    ``l2`` is the L2 penalty of every weight; the word features (bag of words, bigrams)
+    get ``lexical_l2`` times more, since they are many and each is seen rarely.
     """
 
     feature_set: str = "full"
@@ -103,6 +105,7 @@ class Grounder:
     max_depth: int = 16
     recipe_beam: int = 2
     l2: float = 0.3
+    lexical_l2: float = 3.0
     rounds: int = 3
     negatives: int = 30
     margin: float = 8.0
@@ -118,14 +121,14 @@ class Grounder:
         for name in ("beam_width", "depth", "max_depth", "recipe_beam", "rounds", "negatives"):
             if getattr(self, name) < 1:
                 raise ModelError(f"{name} must be at least 1; got {getattr(self, name)}")
-        if self.l2 < 0:
-            raise ModelError(f"l2 must be >= 0; got {self.l2}")
+        if self.l2 < 0 or self.lexical_l2 < 0:
+            raise ModelError(f"l2 and lexical_l2 must be >= 0; got {self.l2} and {self.lexical_l2}")
 
     # -- configuration ------------------------------------------------------------------
 
     def config(self) -> dict[str, Any]:
         return {k: getattr(self, k) for k in (
-            "feature_set", "beam_width", "depth", "max_depth", "recipe_beam", "l2", "rounds", "negatives",
+            "feature_set", "beam_width", "depth", "max_depth", "recipe_beam", "l2", "lexical_l2", "rounds", "negatives",
             "margin", "paper_negatives", "random_state")}
 
     def depth_for(self, state: KitchenState) -> int:
@@ -188,7 +191,9 @@ class Grounder:
                 break
             X, groups, gold_rows = self._design(examples, pools, index)
             w = np.concatenate([w, np.zeros(len(index) - len(w))])
-            w, loss = _optimise(X, groups, gold_rows, w, self.l2)
+            lexical = np.array([("|w=" in n or "|bi=" in n) for n in sorted(index, key=index.__getitem__)])
+            penalty = np.where(lexical, self.l2 * self.lexical_l2, self.l2)
+            w, loss = _optimise(X, groups, gold_rows, w, penalty)
             names = sorted(index, key=index.__getitem__)
             weights = {n: float(v) for n, v in zip(names, w, strict=True) if v != 0.0}
             history.append({"round": rnd, "new_negatives": added, "loss": round(loss, 4), "features": len(index)})
@@ -329,7 +334,7 @@ def _edits(ex: Example) -> list[tuple[Action, ...]]:
 
 
 def _optimise(
-    X: scipy.sparse.csr_matrix, groups: np.ndarray, gold_rows: np.ndarray, w0: np.ndarray, l2: float
+    X: scipy.sparse.csr_matrix, groups: np.ndarray, gold_rows: np.ndarray, w0: np.ndarray, l2: np.ndarray
 ) -> tuple[np.ndarray, float]:
     starts = groups[:-1]
     sizes = np.diff(groups)
@@ -342,7 +347,7 @@ def _optimise(
         e = np.exp(s - m[group_of])
         z = np.add.reduceat(e, starts)
         logz = m + np.log(z)
-        loss = float(np.sum(logz - s[gold_rows]) + 0.5 * l2 * w @ w)
+        loss = float(np.sum(logz - s[gold_rows]) + 0.5 * (l2 * w) @ w)
         p = e / z[group_of]
         p[gold_rows] -= 1.0
         grad = XT @ p + l2 * w
