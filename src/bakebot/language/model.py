@@ -96,7 +96,8 @@ class Grounder:
     ``max_depth`` caps the search depth; the depth for a sentence is at least ``depth``
     and grows with the number of unused ingredients (a sentence may pour them all).
     ``l2`` is the L2 penalty of every weight; the word features (bag of words, bigrams)
-    get ``lexical_l2`` times more, since they are many and each is seen rarely.
+    get ``lexical_l2`` times more with ``full`` features, since they are many and each is
+    seen rarely (the ``paper`` features are all word features: one penalty for all).
     """
 
     feature_set: str = "full"
@@ -191,8 +192,10 @@ class Grounder:
                 break
             X, groups, gold_rows = self._design(examples, pools, index)
             w = np.concatenate([w, np.zeros(len(index) - len(w))])
+            # (the paper's features are all words: one penalty for all of them)
             lexical = np.array([("|w=" in n or "|bi=" in n) for n in sorted(index, key=index.__getitem__)])
-            penalty = np.where(lexical, self.l2 * self.lexical_l2, self.l2)
+            scale = self.lexical_l2 if self.feature_set == "full" else 1.0
+            penalty = np.where(lexical, self.l2 * scale, self.l2)
             w, loss = _optimise(X, groups, gold_rows, w, penalty)
             names = sorted(index, key=index.__getitem__)
             weights = {n: float(v) for n, v in zip(names, w, strict=True) if v != 0.0}
