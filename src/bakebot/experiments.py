@@ -26,7 +26,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from bakebot.corpus import CorpusRecipe, default_corpus, is_unsupported, load_corpus
+from bakebot.corpus import CorpusRecipe, default_corpus, load_corpus
+from bakebot.corpus.stats import UNSUPPORTED_2012
 from bakebot.errors import BakebotError
 from bakebot.files import write_text_atomic
 from bakebot.kitchen import Kind
@@ -112,12 +113,8 @@ def done_alone_kind(kind: Kind, primitives: frozenset[str]) -> bool:
     return kind is not Kind.HUMAN and kind.value in primitives
 
 
-def coverage_by_profile(recipes: Sequence[CorpusRecipe], primitives: frozenset[str]) -> dict[str, Any]:
-    """The share of gold sentences done alone by a robot with ``primitives``, and what the rest need.
-
-    ``unsupported_kinds`` counts the unsupported sentences by each kind of action in them the
-    robot lacks (a sentence needing two such kinds is counted under both).
-    """
+def _coverage(recipes: Sequence[CorpusRecipe], lacking: Callable[[CorpusRecipe, int], set[str]]) -> dict[str, Any]:
+    """Sentences done alone (``lacking`` gives none of the kinds the robot lacks) and the kinds the rest need."""
     sentences = alone = empty = 0
     kinds: Counter[str] = Counter()
     for r in recipes:
@@ -126,10 +123,9 @@ def coverage_by_profile(recipes: Sequence[CorpusRecipe], primitives: frozenset[s
         for i, s in enumerate(r.sentences):
             sentences += 1
             empty += not s.actions
-            if done_alone(r, i, primitives):
-                alone += 1
-                continue
-            kinds.update({a.kind.value for a in s.actions or () if not done_alone_kind(a.kind, primitives)})
+            missing = lacking(r, i)
+            alone += not missing
+            kinds.update(missing)
     return {
         "sentences": sentences,
         "alone": alone,
@@ -140,25 +136,24 @@ def coverage_by_profile(recipes: Sequence[CorpusRecipe], primitives: frozenset[s
     }
 
 
+def coverage_by_profile(recipes: Sequence[CorpusRecipe], primitives: frozenset[str]) -> dict[str, Any]:
+    """The share of gold sentences done alone by a robot with ``primitives``, and what the rest need.
+
+    ``unsupported_kinds`` counts the unsupported sentences by each kind of action in them the
+    robot lacks (a sentence needing two such kinds is counted under both).
+    """
+    return _coverage(recipes, lambda r, i: {
+        a.kind.value for a in r.sentences[i].actions or () if not done_alone_kind(a.kind, primitives)
+    })
+
+
 def paper_coverage(recipes: Sequence[CorpusRecipe]) -> dict[str, Any]:
     """Coverage by the paper's own count (2012 corpus: a sentence with ``noop`` or ``grease`` is unsupported)."""
-    sentences = unsupported = 0
-    kinds: Counter[str] = Counter()
-    for r in recipes:
-        if not r.labelled:
-            continue
-        for i, s in enumerate(r.sentences):
-            sentences += 1
-            if is_unsupported(r, i):
-                unsupported += 1
-                kinds.update({a.kind.value for a in s.actions or () if a.kind in (Kind.NOOP, Kind.GREASE)})
-    return {
-        "sentences": sentences,
-        "alone": sentences - unsupported,
-        "unsupported": unsupported,
-        "coverage": round(1 - unsupported / sentences, 4) if sentences else 0.0,
-        "unsupported_kinds": dict(kinds.most_common()),
-    }
+    out = _coverage(recipes, lambda r, i: {
+        a.kind.value for a in r.sentences[i].actions or () if a.kind in UNSUPPORTED_2012
+    })
+    del out["empty_sentences"]
+    return out
 
 
 def coverage(corpora: Mapping[str, Sequence[CorpusRecipe]], profiles: Sequence[str] = PROFILES) -> dict[str, Any]:

@@ -88,13 +88,30 @@ class CorpusRecipe:
 
     def gold_states(self) -> list[KitchenState]:
         """The state before each sentence, and after the last, following the scored gold."""
+        return [state for state, _ in self.start_states(strict=True)]
+
+    def start_states(self, strict: bool = True) -> list[tuple[KitchenState, bool]]:
+        """The state before each sentence, and after the last, with whether that sentence's gold applies.
+
+        ``strict`` raises :class:`PreconditionError` at the first broken rule. Otherwise a
+        defective label (the 2012 corpus pours an ingredient it does not list) makes only its
+        sentence unreachable: the actions that apply still do, and the recipe goes on.
+        """
         state = self.initial_state()
-        states = [state]
+        out = []
         for acts in self.gold_sequence():
+            ok, nxt = True, state
             for a in acts:
-                state = apply(state, a, self.space)
-            states.append(state)
-        return states
+                try:
+                    nxt = apply(nxt, a, self.space)
+                except PreconditionError:
+                    if strict:
+                        raise
+                    ok = False
+            out.append((state, ok))
+            state = nxt
+        out.append((state, True))
+        return out
 
     @property
     def text(self) -> str:

@@ -28,6 +28,7 @@ from bakebot.kitchen.state import (
     apply,
     check,
     run,
+    transition,
 )
 
 __all__ = [
@@ -56,5 +57,6 @@ __all__ = [
     "preheat",
     "run",
     "scrape",
+    "transition",
     "wait",
 ]

@@ -143,10 +143,11 @@ def apply(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) ->
     broken = check(state, action, space)
     if broken is not None:
         raise PreconditionError(str(action), broken)
-    return _transition(state, action, space)
+    return transition(state, action, space)
 
 
-def _transition(state: KitchenState, action: Action, space: ActionSpace) -> KitchenState:
+def transition(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) -> KitchenState:
+    """The state after ``action`` without checking it: for searches over :func:`actions` only."""
     kind = action.kind
     if kind is Kind.POUR:
         ing = str(action.arg)

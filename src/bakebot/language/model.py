@@ -15,7 +15,6 @@ from __future__ import annotations
 import functools
 import hashlib
 import json
-import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,7 +29,7 @@ from bakebot.corpus import CorpusRecipe
 from bakebot.errors import ModelError, PreconditionError
 from bakebot.files import write_text_atomic
 from bakebot.kitchen import EXTENDED, Action, ActionSpace, KitchenState, apply
-from bakebot.kitchen.state import SPACES, _transition
+from bakebot.kitchen.state import SPACES, transition
 from bakebot.language.features import FEATURE_SETS, SentenceFeatures, SeqContext
 from bakebot.language.mentions import IngredientWords, ingredient_words
 from bakebot.language.search import Candidate, RecipePath, ScoreCache, search_recipe, search_sentence
@@ -59,7 +58,7 @@ def sequence_features(
         out += sf.step_features(sf.step_key(state, a, ctx))
         anchor, list_index, number = sf.anchors(a)
         ctx = ctx.after(a, anchor, list_index, number)
-        state = _transition(state, a, space)
+        state = transition(state, a, space)
     out += sf.stop_features(state, ctx)
     return out
 
@@ -69,24 +68,8 @@ def recipe_words(ingredients: Iterable[tuple[str, str]]) -> list[IngredientWords
 
 
 def lenient_states(recipe: CorpusRecipe) -> list[tuple[KitchenState, bool]]:
-    """The start state of each sentence following the gold, and whether its gold is reachable.
-
-    A defective label (the 2012 corpus pours an ingredient it does not list) makes its
-    sentence unreachable; the actions that can be applied still are, so the recipe goes on.
-    """
-    state = recipe.initial_state()
-    out = []
-    for i in range(len(recipe.sentences)):
-        ok = True
-        nxt = state
-        for a in recipe.gold(i):
-            try:
-                nxt = apply(nxt, a, recipe.space)
-            except PreconditionError:
-                ok = False
-        out.append((state, ok))
-        state = nxt
-    return out
+    """The start state of each sentence following the gold, and whether its gold is reachable."""
+    return recipe.start_states(strict=False)[:-1]
 
 
 @dataclass
@@ -154,7 +137,7 @@ class Grounder:
                 gold = r.gold(i)
                 final = start
                 for a in gold:
-                    final = _transition(final, a, r.space)
+                    final = transition(final, a, r.space)
                 out.append(Example(self.sentence_features(r.sentences[i].text, words), start, gold, r.space, final))
         return out
 
@@ -382,4 +365,4 @@ def data_hash(recipes: Iterable[CorpusRecipe]) -> str:
     return h.hexdigest()[:16]
 
 
-__all__ = ["SPACES", "Example", "Grounder", "code_hash", "data_hash", "lenient_states", "math"]
+__all__ = ["Example", "Grounder", "code_hash", "data_hash", "lenient_states"]

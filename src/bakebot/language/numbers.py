@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from fractions import Fraction
 
-from bakebot.language.text import normalise
+from bakebot.language.text import normalise, word_count
 
 GAS_MARKS = {1: 275, 2: 300, 3: 325, 4: 350, 5: 375, 6: 400, 7: 425, 8: 450, 9: 475}
 
@@ -57,7 +57,7 @@ def _num(text: str) -> float:
 
 
 def _word_index(text: str, pos: int) -> int:
-    return len(re.findall(r"[a-z]+(?:'[a-z]+)?|\d+(?:[./]\d+)?|[°%&]", text[:pos]))
+    return word_count(text[:pos])
 
 
 def temperatures(sentence: str) -> list[NumberMention]:

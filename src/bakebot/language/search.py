@@ -17,7 +17,7 @@ from collections.abc import Callable, Hashable
 from dataclasses import dataclass
 
 from bakebot.kitchen import Action, ActionSpace, Kind, KitchenState, actions
-from bakebot.kitchen.state import _transition
+from bakebot.kitchen.state import transition
 from bakebot.language.features import SentenceFeatures, SeqContext
 
 Scorer = Callable[[tuple[str, ...]], float]
@@ -107,7 +107,7 @@ def search_sentence(
         for s, n, a in best:
             _, acts, state, ctx = frontier[n]
             anchor, list_index, number = sf.anchors(a)
-            nxt.append((s, (*acts, a), _transition(state, a, space), ctx.after(a, anchor, list_index, number)))
+            nxt.append((s, (*acts, a), transition(state, a, space), ctx.after(a, anchor, list_index, number)))
         frontier = nxt
     # Equal scores (to rounding: sums in another order differ in the last bits) go to the
     # shorter sequence: a repeated action that adds no feature is not preferred by noise.

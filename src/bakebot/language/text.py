@@ -45,6 +45,11 @@ def normalise(text: str) -> str:
     return t
 
 
+def word_count(text: str) -> int:
+    """How many tokens ``text`` (already normalised) holds: the word position of what follows it."""
+    return len(_WORD_RE.findall(text))
+
+
 def tokenize(text: str) -> tuple[Token, ...]:
     words = _WORD_RE.findall(normalise(text))
     return tuple(Token(w, stem(w), i) for i, w in enumerate(words))
