@@ -201,3 +201,16 @@ def test_predict_replays_like_search_recipe(model: Grounder) -> None:
     except PreconditionError as e:  # pragma: no cover - the assertion below reports it
         pytest.fail(f"predict returned an invalid sequence: {e}")
     assert path == model.predict(SENTENCES, INGREDIENTS)
+
+
+def test_reorderings_that_tie_go_to_the_kitchen_order() -> None:
+    # Presence-only features (the paper's) score "bake scrape" and "scrape bake" alike; the
+    # greedy search finds bake first, as its words weigh more, but the tie goes to the order
+    # in which the kitchen does them.
+    sf = SentenceFeatures("Bake for 1 hour.", recipe_words(INGREDIENTS), "paper")
+    state = run(start(), [pour("butter"), mix()], PAPER_2012)
+    weights = {"bake|w=bake": 3.0, "bake(60)|w=bake": 1.0, "scrape|w=bake": 1.0}
+    cands = search_sentence(sf, state, PAPER_2012, ScoreCache(sf, weights), beam=10, depth=3)
+    assert cands[0].actions == (scrape(), bake(60))
+    tied = [c.actions for c in cands if round(c.score, 9) == round(cands[0].score, 9)]
+    assert (bake(60), scrape()) in tied

@@ -10,8 +10,9 @@ kind and of each action with its argument in the sequence. ``full`` adds what th
 errors call for: how and where the sentence names each ingredient (in full, by its head
 noun, by another word of its line, shadowed by a longer name), group phrases ("the dry
 ingredients", "the remaining ingredients", "nuts", "the extracts") crossed with the
-ingredient's class, text order, the words around each candidate number, the kitchen
-state, action transitions, and what a sequence leaves unpoured when it stops.
+ingredient's class, text order, the word that leads each clause (its verb: "Slice and
+enjoy" leads with "slice" and "enjoy"), the words around each candidate number, the
+kitchen state, action transitions, and what a sequence leaves unpoured when it stops.
 
 Each step's features depend only on the sentence and a small hashable *key*, so scores
 are cached per sentence and the search costs dictionary look-ups.
@@ -26,7 +27,7 @@ from bakebot.kitchen import Action, Kind, KitchenState
 from bakebot.language.lexicon import CATEGORIES, CUES, LINE_WORDS, MIX_WORDS, STOPWORDS, WORD_CLASSES
 from bakebot.language.mentions import NONE, IngredientWords, Mention, covered_positions, find_mentions
 from bakebot.language.numbers import NumberMention, temperatures, times
-from bakebot.language.text import tokenize
+from bakebot.language.text import clause_leads, tokenize
 
 FEATURE_SETS = ("paper", "full")
 
@@ -89,6 +90,8 @@ class SentenceFeatures:
     classes: tuple[str, ...] = field(init=False)
     uncovered_words: tuple[str, ...] = field(init=False)
     bigrams: tuple[str, ...] = field(init=False)
+    leads: tuple[str, ...] = field(init=False)
+    lead_classes: tuple[str, ...] = field(init=False)
     mentioned: list[tuple[int, str]] = field(init=False)
     pourable: frozenset[str] | None = field(init=False)
     n_mixwords: int = field(init=False)
@@ -122,6 +125,9 @@ class SentenceFeatures:
         self.classes = tuple(c for c, words in WORD_CLASSES.items() if free & words)
         self.n_waitwords = sum(s in WORD_CLASSES["wait"] for s in stems)
         self.uncovered_words = tuple(sorted(free & WORD_CLASSES["uncovered"]))
+        leads = set(clause_leads(self.text))
+        self.leads = tuple(sorted(leads))
+        self.lead_classes = tuple(c for c, words in WORD_CLASSES.items() if leads & words)
         self.mentioned = sorted(
             (m.position, iid) for iid, m in self.mentions.items() if m.kind != NONE and m.position is not None
         )
@@ -232,6 +238,8 @@ class SentenceFeatures:
         if first:
             out += [f"{k}|w={w}" for w in self.bow]
             out += [f"{k}|cls={c}" for c in self.classes]
+            out += [f"{k}|lead={v}" for v in self.leads]
+            out += [f"{k}|leadcls={c}" for c in self.lead_classes]
             if action.kind in (Kind.HUMAN, Kind.WAIT, Kind.SCRAPE):
                 out += [f"{k}|bi={b}" for b in self.bigrams]
         if order != "na":
@@ -331,11 +339,14 @@ class SentenceFeatures:
         for flag, name in ((asked, "human"), (waited, "wait"), (scraped, "scrape")):
             if not flag:
                 out += [f"stop|no{name}|cls={c}" for c in self.classes]
+                out += [f"stop|no{name}|leadcls={c}" for c in self.lead_classes]
                 if name == "human":
                     out += [f"stop|nohuman|w={w}" for w in self.uncovered_words]
+                    out += [f"stop|nohuman|lead={v}" for v in self.leads]
         if length == 0:
             out += [f"empty|w={w}" for w in self.bow]
             out += [f"empty|cls={c}" for c in self.classes]
+            out += [f"empty|lead={v}" for v in self.leads]
             out += [f"empty|bi={b}" for b in self.bigrams]
         for iid in unused:
             m = self.mentions.get(iid)

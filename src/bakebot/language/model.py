@@ -36,6 +36,9 @@ from bakebot.language.search import Candidate, RecipePath, ScoreCache, search_re
 
 MODEL_FORMAT = 1
 
+#: the marks of word features (bag of words, bigrams, clause-leading words): many, each seen rarely
+_LEXICAL = ("|w=", "|bi=", "|lead=")
+
 
 @dataclass(frozen=True)
 class Example:
@@ -81,6 +84,7 @@ class Grounder:
     ``l2`` is the L2 penalty of every weight; the word features (bag of words, bigrams)
     get ``lexical_l2`` times more with ``full`` features, since they are many and each is
     seen rarely (the ``paper`` features are all word features: one penalty for all).
+    Words that lead a clause count as word features too.
     """
 
     feature_set: str = "full"
@@ -176,11 +180,11 @@ class Grounder:
             X, groups, gold_rows = self._design(examples, pools, index)
             w = np.concatenate([w, np.zeros(len(index) - len(w))])
             # (the paper's features are all words: one penalty for all of them)
-            lexical = np.array([("|w=" in n or "|bi=" in n) for n in sorted(index, key=index.__getitem__)])
+            names = sorted(index, key=index.__getitem__)
+            lexical = np.array([any(m in n for m in _LEXICAL) for n in names])
             scale = self.lexical_l2 if self.feature_set == "full" else 1.0
             penalty = np.where(lexical, self.l2 * scale, self.l2)
             w, loss = _optimise(X, groups, gold_rows, w, penalty)
-            names = sorted(index, key=index.__getitem__)
             weights = {n: float(v) for n, v in zip(names, w, strict=True) if v != 0.0}
             history.append({"round": rnd, "new_negatives": added, "loss": round(loss, 4), "features": len(index)})
         self.weights_ = weights

@@ -110,12 +110,30 @@ def search_sentence(
             nxt.append((s, (*acts, a), transition(state, a, space), ctx.after(a, anchor, list_index, number)))
         frontier = nxt
     # Equal scores (to rounding: sums in another order differ in the last bits) go to the
-    # shorter sequence: a repeated action that adds no feature is not preferred by noise.
-    cands = sorted(done.values(), key=lambda c: (-round(c.score, 9), len(c.actions)))
+    # shorter sequence: a repeated action that adds no feature is not preferred by noise;
+    # then to the kitchen's order (features of presence only, as the paper's, score every
+    # reordering alike: "bake(60) scrape()" ties with "scrape() bake(60)").
+    rank = _canonical_rank(start)
+    cands = sorted(done.values(), key=lambda c: (-round(c.score, 9), len(c.actions), tuple(map(rank, c.actions))))
     top = cands[0].score
     weights = [math.exp(c.score - top) for c in cands]
     z = sum(weights)
     return [Candidate(c.actions, c.score, c.state, w / z) for c, w in zip(cands, weights, strict=True)]
+
+
+#: the kitchen's own order of action kinds, which breaks exact ties between reorderings
+_KIND_ORDER = {k: n for n, k in enumerate((Kind.GREASE, Kind.POUR, Kind.MIX, Kind.SCRAPE, Kind.PREHEAT, Kind.BAKE,
+                                            Kind.WAIT, Kind.HUMAN))}
+
+
+def _canonical_rank(start: KitchenState) -> Callable[[Action], tuple[int, int]]:
+    """Sort key of an action: its kind in the kitchen's order, a pour by its line in the list."""
+    line = {i: n for n, i in enumerate(start.ingredients)}
+
+    def rank(a: Action) -> tuple[int, int]:
+        return _KIND_ORDER.get(a.kind, len(_KIND_ORDER)), line.get(str(a.arg), -1) if a.kind is Kind.POUR else -1
+
+    return rank
 
 
 @dataclass(frozen=True, slots=True)

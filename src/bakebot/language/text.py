@@ -50,6 +50,22 @@ def word_count(text: str) -> int:
     return len(_WORD_RE.findall(text))
 
 
+_CLAUSE_RE = re.compile(r"[,;:()!?.]+(?!\d)|\b(?:then|and|or|before|after|while|until)\b")
+_NOT_LEAD = frozenset("the a an then and also next now first finally gently carefully lightly well again just "
+                      "immediately quickly slowly thinly evenly to".split())
+
+
+def clause_leads(text: str) -> tuple[str, ...]:
+    """The stem of each clause's first word: its verb, in an imperative recipe sentence."""
+    out = []
+    for clause in _CLAUSE_RE.split(normalise(text)):
+        words = [w for w in _WORD_RE.findall(clause or "") if w.isalpha()]
+        lead = next((w for w in words if w not in _NOT_LEAD), None)
+        if lead is not None:
+            out.append(stem(lead))
+    return tuple(out)
+
+
 def tokenize(text: str) -> tuple[Token, ...]:
     words = _WORD_RE.findall(normalise(text))
     return tuple(Token(w, stem(w), i) for i, w in enumerate(words))
