@@ -21,7 +21,15 @@ from bakebot.language.text import clause_leads, stem, tokenize
     ],
 )
 def test_clause_leads_are_the_first_word_of_each_clause(text: str, leads: tuple[str, ...]) -> None:
-    assert clause_leads(text) == tuple(stem(w) for w in leads)
+    assert tuple(s for _, s in clause_leads(text)) == tuple(stem(w) for w in leads)
+
+
+def test_clause_leads_are_at_their_token_positions() -> None:
+    text = "Cream the butter, then zest the lemon and add 1 1/2 cups flour."
+    tokens = tokenize(text)
+    leads = clause_leads(text)
+    assert [tokens[i].word for i, _ in leads] == ["cream", "zest", "add"]
+    assert all(tokens[i].stem == s for i, s in leads)
 
 
 def test_typographic_text_is_made_plain_before_tokens() -> None:

@@ -24,8 +24,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from bakebot.kitchen import Action, Kind, KitchenState
-from bakebot.language.lexicon import CATEGORIES, CUES, LINE_WORDS, MIX_WORDS, STOPWORDS, WORD_CLASSES
-from bakebot.language.mentions import NONE, IngredientWords, Mention, covered_positions, find_mentions
+from bakebot.language.lexicon import CATEGORIES, CUES, LINE_WORDS, MIX_WORDS, OPENERS, STOPWORDS, WORD_CLASSES
+from bakebot.language.mentions import FULL, HEAD, NONE, IngredientWords, Mention, covered_positions, find_mentions
 from bakebot.language.numbers import NumberMention, temperatures, times
 from bakebot.language.text import clause_leads, tokenize
 
@@ -92,7 +92,9 @@ class SentenceFeatures:
     bigrams: tuple[str, ...] = field(init=False)
     leads: tuple[str, ...] = field(init=False)
     lead_classes: tuple[str, ...] = field(init=False)
+    lead_positions: frozenset[int] = field(init=False)
     mentioned: list[tuple[int, str]] = field(init=False)
+    named: frozenset[str] = field(init=False)
     pourable: frozenset[str] | None = field(init=False)
     n_mixwords: int = field(init=False)
     n_waitwords: int = field(init=False)
@@ -122,14 +124,23 @@ class SentenceFeatures:
         covered = covered_positions(tokens, self.ingredients)
         self.n_mixwords = sum(s in MIX_WORDS for i, s in enumerate(stems) if i not in covered)
         free = {s for i, s in enumerate(stems) if i not in covered}
-        self.classes = tuple(c for c, words in WORD_CLASSES.items() if free & words)
+        classes = [c for c, words in WORD_CLASSES.items() if free & words]
+        opener = next((s for s in stems if s.isalpha()), "")
+        if opener in OPENERS:
+            classes.append("declarative")  # "The bread can be frozen.", "We remove them ...": no step
+        self.classes = tuple(classes)
         self.n_waitwords = sum(s in WORD_CLASSES["wait"] for s in stems)
         self.uncovered_words = tuple(sorted(free & WORD_CLASSES["uncovered"]))
-        leads = set(clause_leads(self.text))
+        lead_at = clause_leads(self.text)
+        leads = {s for _, s in lead_at}
         self.leads = tuple(sorted(leads))
+        self.lead_positions = frozenset(i for i, _ in lead_at)
         self.lead_classes = tuple(c for c, words in WORD_CLASSES.items() if leads & words)
         self.mentioned = sorted(
             (m.position, iid) for iid, m in self.mentions.items() if m.kind != NONE and m.position is not None
+        )
+        self.named = frozenset(
+            iid for iid, m in self.mentions.items() if m.kind in (FULL, HEAD) and not m.shadowed
         )
         self._num_ctx = {}
         for m in (*self.temps, *self.times):
@@ -203,7 +214,7 @@ class SentenceFeatures:
         elif kind is Kind.WAIT:
             extra = (min(ctx.n_wait, 2),)
         elif kind is Kind.HUMAN:
-            extra = (min(ctx.n_human, 2),)
+            extra = (min(ctx.n_human, 2), self._named_used(state))
         elif kind is Kind.PREHEAT:
             extra = (state.preheated, state.preheated and state.oven_temp == action.arg)
         elif kind is Kind.BAKE:
@@ -214,6 +225,10 @@ class SentenceFeatures:
             extra = (state.greased,)
         used = number in ctx.numbers_used if number is not None else None
         return (action, first, ctx.prev, order, used, min(ctx.length, 3), extra)
+
+    def _named_used(self, state: KitchenState) -> int:
+        """How many of the ingredients the sentence names are already poured (0, 1, 2 or more)."""
+        return min(2, len(self.named.difference(state.unused)))
 
     def step_features(self, key: Key) -> tuple[str, ...]:
         cached = self._cache.get(key)
@@ -256,6 +271,9 @@ class SentenceFeatures:
             out += self._numbered(action, used, ())
         elif action.kind is Kind.HUMAN:
             out.append(f"human|nth={extra[0]}")
+            if self.named:
+                out.append(f"human|used={extra[1]}")
+                out += [f"human|used={extra[1]}|lcls={c}" for c in self.lead_classes]
             out += [f"human|prev={prev}|cls={c}" for c in self.classes]
         elif action.kind in (Kind.PREHEAT, Kind.BAKE, Kind.WAIT):
             out += self._numbered(action, used, extra)
@@ -281,6 +299,8 @@ class SentenceFeatures:
             f"pour|m={mk}|exc={m.after_except}",
             f"pour|m={mk}|twin={twin}",
             f"pour|m={mk}|mw={min(self.n_mixwords, 2)}",
+            # a name where a clause's verb stands: "cream the butter", "whip the cream cheese"
+            f"pour|m={mk}|verb={m.position in self.lead_positions}",
         ]
         cats = w.categories if w else frozenset()
         for c in self.cues:
@@ -322,7 +342,7 @@ class SentenceFeatures:
         times_used = any(m.word_index in ctx.numbers_used for m in self.times)
         temps_used = any(m.word_index in ctx.numbers_used for m in self.temps)
         return (state.unused, ctx.prev, min(ctx.length, 6), times_used, temps_used, bool(state.bowl), state.mixed,
-                state.preheated, ctx.n_human > 0, ctx.n_wait > 0, Kind.SCRAPE in ctx.seen)
+                state.preheated, ctx.n_human > 0, ctx.n_wait > 0, Kind.SCRAPE in ctx.seen, self._named_used(state))
 
     def stop_features(self, state: KitchenState, ctx: SeqContext) -> tuple[str, ...]:
         return self.stop_features_for(self.stop_key(state, ctx))
@@ -333,7 +353,7 @@ class SentenceFeatures:
         cached = self._stop_cache.get(key)
         if cached is not None:
             return cached
-        unused, prev, length, times_used, temps_used, bowl, mixed, preheated, asked, waited, scraped = key
+        unused, prev, length, times_used, temps_used, bowl, mixed, preheated, asked, waited, scraped, used = key
         out = [f"stop|prev={prev}", f"stop|len={length}"]
         # what the sentence's words ask for that the sequence does not do
         for flag, name in ((asked, "human"), (waited, "wait"), (scraped, "scrape")):
@@ -343,6 +363,8 @@ class SentenceFeatures:
                 if name == "human":
                     out += [f"stop|nohuman|w={w}" for w in self.uncovered_words]
                     out += [f"stop|nohuman|lead={v}" for v in self.leads]
+                    if self.named:
+                        out.append(f"stop|nohuman|used={used}")
         if length == 0:
             out += [f"empty|w={w}" for w in self.bow]
             out += [f"empty|cls={c}" for c in self.classes]

@@ -74,9 +74,13 @@ WORD_CLASSES: dict[str, frozenset[str]] = {
         "chop chopped slice sliced crack melt melted microwave stove saucepan skillet heat boil simmer knead roll "
         "rolling cut cutter frost frosting ice icing glaze drizzle sprinkle garnish refrigerate refrigerator chill "
         "freeze freezer cover wrap flip invert remove rack toothpick test dice mince grate zest peel core drain "
-        "toast pipe brush dip dust sift cube shred whip divide shape flatten unmold"
+        "toast pipe brush dip dust sift cube shred whip divide shape flatten unmold reserve reserved taste season "
+        "adjust rotate rotating separate surface board floured halfway"
     ),
-    "inert": _stems("serve serving enjoy store storing airtight yields yield note tip leftovers stored servings"),
+    "inert": _stems(
+        "serve serving enjoy store storing airtight yields yield note tip leftovers stored servings repeat "
+        "alternatively ideally"
+    ),
     "wait": _stems("cool cooled cooling stand rest set sit sitting minutes completely"),
     "pan": _stems("pan sheet tray dish tin mold ramekin skillet plate platter cups liners parchment paper foil"),
     "greasing": _stems("grease greased spray sprayed line lined butter oil parchment"),
@@ -86,6 +90,11 @@ WORD_CLASSES: dict[str, frozenset[str]] = {
     "oven": _stems("oven bake baked baking preheat preheated degrees"),
     "negation": _stems("not don't never avoid ungreased"),
 }
+
+#: first words of a sentence that tell rather than ask: advice, a tip, a description
+OPENERS = _stems(
+    "i we you it this these that they there he she my our some most the a an ideally alternatively tip note"
+)
 
 STOPWORDS = _stems("the a an of to and in into with for on at it them until or then is be your you")
 

@@ -55,14 +55,22 @@ _NOT_LEAD = frozenset("the a an then and also next now first finally gently care
                       "immediately quickly slowly thinly evenly to".split())
 
 
-def clause_leads(text: str) -> tuple[str, ...]:
-    """The stem of each clause's first word: its verb, in an imperative recipe sentence."""
+def clause_leads(text: str) -> tuple[tuple[int, str], ...]:
+    """The word position and stem of each clause's first word: its verb, in an imperative sentence.
+
+    Positions count the tokens of :func:`tokenize`, so a lead can be matched to a mention.
+    """
+    t = normalise(text)
     out = []
-    for clause in _CLAUSE_RE.split(normalise(text)):
-        words = [w for w in _WORD_RE.findall(clause or "") if w.isalpha()]
-        lead = next((w for w in words if w not in _NOT_LEAD), None)
-        if lead is not None:
-            out.append(stem(lead))
+    start = 0
+    bounds = [(m.start(), m.end()) for m in _CLAUSE_RE.finditer(t)] + [(len(t), len(t))]
+    for end, after in bounds:
+        base = word_count(t[:start])
+        for k, w in enumerate(_WORD_RE.findall(t[start:end])):
+            if w.isalpha() and w not in _NOT_LEAD:
+                out.append((base + k, stem(w)))
+                break
+        start = after
     return tuple(out)
 
 

@@ -1,0 +1,60 @@
+"""What the full feature set reads off a sentence and the kitchen state."""
+
+from __future__ import annotations
+
+from bakebot.kitchen import Action, Kind, KitchenState, pour, run
+from bakebot.language.features import SentenceFeatures, SeqContext
+from bakebot.language.model import recipe_words
+
+INGREDIENTS = [
+    ("butter", "1/2 cup butter, softened"),
+    ("sugar", "1 cup sugar"),
+    ("heavy-cream", "1 cup heavy cream"),
+    ("flour", "2 cups flour"),
+]
+
+
+def sf(text: str) -> SentenceFeatures:
+    return SentenceFeatures(text, recipe_words(INGREDIENTS), "full")
+
+
+def start() -> KitchenState:
+    return KitchenState.initial(i for i, _ in INGREDIENTS)
+
+
+def step(s: SentenceFeatures, state: KitchenState, action: Action) -> tuple[str, ...]:
+    return s.step_features(s.step_key(state, action, SeqContext()))
+
+
+def test_a_sentence_that_tells_rather_than_asks_is_declarative() -> None:
+    assert "declarative" in sf("We remove them before they get browned.").classes
+    assert "declarative" in sf("The bread can be frozen for up to 3 months.").classes
+    assert "declarative" not in sf("Remove the pan from the oven.").classes
+
+
+def test_human_knows_how_many_named_ingredients_are_already_poured() -> None:
+    s = sf("Sprinkle the sugar and the flour over the top.")
+    human = Action(Kind.HUMAN)
+    assert "human|used=0" in step(s, start(), human)
+    assert "human|used=1" in step(s, run(start(), [pour("sugar")]), human)
+    assert "human|used=2" in step(s, run(start(), [pour("sugar"), pour("flour")]), human)
+    # and so does a sequence that stops without asking
+    after = run(start(), [pour("sugar")])
+    assert "stop|nohuman|used=1" in s.stop_features(after, SeqContext())
+
+
+def test_a_name_in_a_verb_position_is_marked() -> None:
+    # "Cream the butter": "cream" leads the clause, so heavy-cream's mention there is a verb
+    s = sf("Cream the butter and sugar.")
+    cream = step(s, start(), pour("heavy-cream"))
+    assert any(f.startswith("pour|m=") and f.endswith("|verb=True") for f in cream)
+    butter = step(s, start(), pour("butter"))
+    assert any(f.startswith("pour|m=") and f.endswith("|verb=False") for f in butter)
+
+
+def test_clause_leads_become_features_of_the_first_step_of_a_kind() -> None:
+    s = sf("Slice and enjoy!")
+    feats = step(s, start(), Action(Kind.HUMAN))
+    assert "human|lead=slice" in feats
+    assert "human|lead=enjoy" in feats
+    assert "human|leadcls=uncovered" in feats
