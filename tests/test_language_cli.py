@@ -158,3 +158,20 @@ def test_evaluate_the_shipped_model_on_the_dev_corpus(corpus_root: Path) -> None
     out = json.loads(text)
     assert 0.0 <= out["sentence_accuracy"] <= 1.0
     assert out["recipes"] > 0
+
+
+def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
+    code, out = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--json")
+    assert code == 0
+    res = json.loads(out)
+    assert (res["folds"], res["recipes"]) == (2, len(list(CORPUS.glob("*.json"))))
+    full = res["full"]
+    assert full["sentences"] == sum(len(load_recipe(p).sentences) for p in CORPUS.glob("*.json"))
+    assert 0 <= full["sentences_right"] <= full["sentences"]
+    assert 0.0 <= full["sentence_accuracy"]["mean"] <= 1.0
+    # a second run is read back from the cache, identical
+    assert invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--json") == (code, out)
+
+
+def test_evaluate_with_one_fold_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert "at least 2 folds" in fails(capsys, "evaluate", "--folds", "1", "--corpus", CORPUS, "--out", tmp_path)

@@ -12,6 +12,7 @@ from bakebot.errors import BakebotError, ModelError
 from bakebot.kitchen import PAPER_2012, Kind, run
 from bakebot.language import Grounder, code_hash, data_hash
 from bakebot.language.model import lenient_states
+from bakebot.language.protocol import folds
 
 FIXTURES = Path(__file__).parent / "fixtures" / "language"
 
@@ -314,3 +315,18 @@ def test_empty_and_punctuation_only_sentences(fitted: Grounder) -> None:
     if path is not None:
         assert len(path.steps) == 3  # type: ignore[attr-defined]
         assert not any(a.kind is Kind.POUR for acts in path.steps for a in acts)  # type: ignore[attr-defined]
+
+
+def test_folds_test_every_recipe_once_and_never_train_on_it() -> None:
+    ids = [f"r{i}" for i in range(11)]
+    parts = folds(ids, 4, seed=3)
+    assert len(parts) == 4
+    tested = [r for _, te in parts for r in te]
+    assert sorted(tested) == sorted(ids)
+    for tr, te in parts:
+        assert not set(tr) & set(te)
+        assert sorted(tr + te) == sorted(ids)
+    assert folds(ids, 4, seed=3) == parts
+    assert folds(ids, 4, seed=4) != parts
+    with pytest.raises(ModelError, match="at least 2 folds"):
+        folds(ids, 1, seed=0)

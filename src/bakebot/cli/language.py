@@ -105,6 +105,9 @@ def evaluate_cmd(
     splits: Annotated[int, typer.Option(help="Number of random splits (paper protocol, learning curve).")] = 20,
     seed: Annotated[int, typer.Option(help="Seed of the splits.")] = 0,
     learning_curve: Annotated[bool, typer.Option("--learning-curve", help="Paper Figures 6 and 7.")] = False,
+    folds: Annotated[
+        int | None, typer.Option(help="K-fold cross-validation over the --corpus folders' recipes (full features).")
+    ] = None,
     segmentation: Annotated[bool, typer.Option("--segmentation", help="Score sentence splitting.")] = False,
     out: Annotated[Path, typer.Option(help="Folder for PNG, JSON and the resumable cache.")] = Path("out/evaluate"),
     as_json: Annotated[bool, typer.Option("--json")] = False,
@@ -113,6 +116,9 @@ def evaluate_cmd(
     """Score the model (or sentence splitting) against a labelled corpus."""
     if segmentation:
         _segmentation(_corpus_dirs(corpus, "bakebot/dev"), as_json)
+        return
+    if folds is not None:
+        _cross_validate(_corpus_dirs(corpus, "bakebot/train"), folds, seed, out, as_json)
         return
     if protocol is not None or learning_curve:
         if protocol not in (None, "paper"):
@@ -150,6 +156,29 @@ def _segmentation(dirs: list[Path], as_json: bool) -> None:
     typer.echo(
         f"sentence boundaries: precision {score.precision:.4f}  recall {score.recall:.4f}  F1 {score.f1:.4f}"
     )
+
+
+def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: bool) -> None:
+    from bakebot.language.protocol import cross_validate
+
+    recipes = _load(dirs)
+
+    def progress(job: object, r: dict[str, float]) -> None:
+        if not as_json:
+            typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)  # type: ignore[attr-defined]
+
+    res = cross_validate(recipes, k=k, seed=seed, cache=out / "cache", progress=progress)
+    if as_json:
+        typer.echo(json.dumps(res, indent=2))
+        return
+    f = res["full"]
+    typer.echo(f"{k}-fold cross-validation over {res['recipes']} recipes, seed {seed}, full features")
+    typer.echo(f"{'sentences right, all folds':36}{f['sentences_right']}/{f['sentences']} "
+               f"({f['sentences_right'] / f['sentences']:.1%})")
+    typer.echo(f"{'sentence accuracy, mean (std)':36}{f['sentence_accuracy']['mean']:.1%} "
+               f"({f['sentence_accuracy']['std']:.1%})")
+    typer.echo(f"{'recipe accuracy, gold sentences':36}{f['recipe_accuracy']['mean']:.1%} "
+               f"({f['recipe_accuracy']['std']:.1%})")
 
 
 def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_json: bool) -> None:

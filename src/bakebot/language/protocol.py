@@ -1,5 +1,5 @@
 """The paper's experiments on the 2012 corpus: repeated random 45/15 splits (5.2) and the
-learning curves of Figures 6 and 7.
+learning curves of Figures 6 and 7; and k-fold cross-validation over any corpus.
 
 Every (feature set, split, training size) is one job; jobs run in parallel processes and
 each result is written atomically to a cache folder as it finishes, so an interrupted run
@@ -54,6 +54,15 @@ def splits(ids: Sequence[str], n: int, seed: int, test_size: int = 15) -> list[t
         perm = [ids[i] for i in rng.permutation(len(ids))]
         out.append((perm[test_size:], perm[:test_size]))
     return out
+
+
+def folds(ids: Sequence[str], k: int, seed: int) -> list[tuple[list[str], list[str]]]:
+    """``k`` (train, test) folds: every recipe is tested once, by a model that never saw it."""
+    if k < 2 or len(ids) < k:
+        raise ModelError(f"need at least 2 folds and a recipe per fold; got {k} folds of {len(ids)} recipes")
+    rng = np.random.default_rng(seed)
+    perm = [ids[i] for i in rng.permutation(len(ids))]
+    return [([r for j, r in enumerate(perm) if j % k != f], perm[f::k]) for f in range(k)]
 
 
 _RECIPES: dict[str, CorpusRecipe] = {}
@@ -128,6 +137,30 @@ def paper_protocol(
     jobs = [Job(fs, s, len(tr), tuple(tr), tuple(te), seed) for fs in feature_sets for s, (tr, te) in enumerate(parts)]
     res = run_jobs(jobs, recipes, cache, workers, progress)
     return {fs: _summary([res[j.key()] for j in jobs if j.feature_set == fs]) for fs in feature_sets}
+
+
+def cross_validate(
+    recipes: Sequence[CorpusRecipe],
+    k: int = 4,
+    seed: int = 0,
+    feature_sets: Sequence[str] = ("full",),
+    cache: Path | None = None,
+    workers: int | None = None,
+    progress: Callable[[Job, dict[str, Any]], None] | None = None,
+) -> dict[str, Any]:
+    """``k``-fold cross-validation over recipes: mean and spread over the folds, and the
+    share of all sentences right (each sentence scored once, on its gold sentence boundaries)."""
+    ids = sorted(r.id for r in recipes)
+    parts = folds(ids, k, seed)
+    jobs = [Job(fs, f, len(tr), tuple(tr), tuple(te), seed) for fs in feature_sets for f, (tr, te) in enumerate(parts)]
+    res = run_jobs(jobs, recipes, cache, workers, progress)
+    out: dict[str, Any] = {"folds": k, "seed": seed, "recipes": len(ids)}
+    for fs in feature_sets:
+        values = [res[j.key()] for j in jobs if j.feature_set == fs]
+        right = sum(round(v["sentence_accuracy"] * v["sentences"]) for v in values)
+        total = sum(v["sentences"] for v in values)
+        out[fs] = _summary(values) | {"sentences": total, "sentences_right": right}
+    return out
 
 
 def learning_curve(
