@@ -78,7 +78,8 @@ def _run(job: Job) -> dict[str, Any]:
     model.fit([_RECIPES[i] for i in job.train])
     # The 2012 corpus has no instruction text of its own: recipes are scored on its sentences.
     sc = evaluate(model, [_RECIPES[i] for i in job.test], splitter=None)
-    return {k: v for k, v in sc.as_dict(wrong=False).items() if k in METRICS} | {"sentences": sc.sentences}
+    scores = {k: v for k, v in sc.as_dict(wrong=False).items() if k in METRICS}
+    return scores | {"sentences": sc.sentences, "sentences_right": sc.sentence_correct}
 
 
 def run_jobs(
@@ -157,9 +158,8 @@ def cross_validate(
     out: dict[str, Any] = {"folds": k, "seed": seed, "recipes": len(ids)}
     for fs in feature_sets:
         values = [res[j.key()] for j in jobs if j.feature_set == fs]
-        right = sum(round(v["sentence_accuracy"] * v["sentences"]) for v in values)
-        total = sum(v["sentences"] for v in values)
-        out[fs] = _summary(values) | {"sentences": total, "sentences_right": right}
+        total = {n: sum(v[n] for v in values) for n in ("sentences", "sentences_right")}
+        out[fs] = _summary(values) | total
     return out
 
 
