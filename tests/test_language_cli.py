@@ -104,6 +104,9 @@ def test_evaluate_prints_the_scores_as_json(trained: Path) -> None:
     assert out["recipes"] == 6
     assert out["sentences"] == sum(len(load_recipe(p).sentences) for p in CORPUS.glob("*.json"))
     assert out["sentence_accuracy"] >= 0.5  # it was trained on these very recipes
+    assert out["sentences_wrong"] == len(out["wrong"])
+    # every wrong sentence counts under at least one difference
+    assert sum(out["errors"].values()) >= out["sentences_wrong"]
 
 
 def test_evaluate_as_text(trained: Path) -> None:

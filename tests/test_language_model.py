@@ -9,8 +9,9 @@ import pytest
 
 from bakebot.corpus import CorpusRecipe, load_corpus
 from bakebot.errors import BakebotError, ModelError
-from bakebot.kitchen import PAPER_2012, Kind, run
+from bakebot.kitchen import PAPER_2012, Kind, bake, human, mix, pour, preheat, run, scrape
 from bakebot.language import Grounder, code_hash, data_hash
+from bakebot.language.evaluate import differences
 from bakebot.language.model import lenient_states
 from bakebot.language.protocol import folds
 
@@ -330,3 +331,12 @@ def test_folds_test_every_recipe_once_and_never_train_on_it() -> None:
     assert folds(ids, 4, seed=4) != parts
     with pytest.raises(ModelError, match="at least 2 folds"):
         folds(ids, 1, seed=0)
+
+
+def test_differences_name_what_a_wrong_sentence_got_wrong() -> None:
+    assert differences([pour("a"), mix()], [pour("a")]) == ["mix() missed"]
+    assert differences([scrape()], [scrape(), human()]) == ["human() added"]
+    assert differences([pour("a"), human()], [mix()]) == ["pour() missed", "mix() added", "human() missed"]
+    assert differences([pour("a")], [pour("b")]) == ["pour: ingredients"]
+    assert differences([preheat(350), bake(20)], [preheat(350), bake(25)]) == ["numbers"]
+    assert differences([pour("a"), pour("b")], [pour("b"), pour("a")]) == ["order"]

@@ -410,6 +410,16 @@ def render_markdown(res: dict[str, Any]) -> str:
         "published recipes, longer and more varied than the 2012 corpus."
         + ("" if dev.get("model_is_current", True) else
            " The shipped model was trained by an older version of the language code (`make model` rebuilds it)."))
+    errors = dev.get("errors") or {}
+    if errors:
+        add("")
+        add(f"What the {dev['sentences_wrong']} wrong sentences got wrong (`bakebot evaluate` lists them; a "
+            "sentence counts under each kind of action it missed or added, and else under the ingredients poured, "
+            "the numbers or the order):")
+        add("")
+        add("| " + " | ".join(errors) + " |")
+        add("|" + "---|" * len(errors))
+        add("| " + " | ".join(str(n) for n in errors.values()) + " |")
     add("")
 
     # 4. coverage

@@ -143,6 +143,9 @@ def evaluate_cmd(
     typer.echo(f"recipe accuracy (end to end)           {d['recipe_accuracy']:.1%}")
     typer.echo(f"recipe accuracy (gold sentences)       {d['recipe_accuracy_gold_sentences']:.1%}")
     typer.echo(f"coverage (gold / predicted)            {d['coverage']:.1%} / {d['predicted_coverage']:.1%}")
+    if d["errors"]:
+        typer.echo(f"wrong sentences ({d['sentences_wrong']}) by what they got wrong: "
+                   + ", ".join(f"{k} {n}" for k, n in d["errors"].items()))
 
 
 def _segmentation(dirs: list[Path], as_json: bool) -> None:

@@ -4,7 +4,9 @@
 - recipe accuracy end-to-end: from the raw instruction text, with the system's own
   sentence splitting and its own predicted states, the whole sequence exact;
 - recipe accuracy with gold sentence boundaries (the paper's end-to-end figure);
-- coverage: the share of sentences without ``human()`` (gold and predicted).
+- coverage: the share of sentences without ``human()`` (gold and predicted);
+- the wrong sentences, and what they got wrong (an action missed or added, the
+  ingredients poured, the numbers, the order): a wrong sentence may count under several.
 
 The 2012 corpus is scored as its README says: its skipped kinds are dropped from the
 gold, and every figure is also given without the numbers of preheat and bake.
@@ -12,6 +14,7 @@ gold, and every figure is also given without the numbers of preheat and bake.
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -25,6 +28,24 @@ Splitter = Callable[[str], list[str]]
 
 def _strip_numbers(acts: Sequence[Action]) -> tuple[Action, ...]:
     return tuple(a.without_number() for a in acts)
+
+
+def differences(gold: Sequence[Action], predicted: Sequence[Action]) -> list[str]:
+    """What a wrong sentence got wrong: each kind of action missed or added, and else the
+    ingredients poured, the numbers or the order ("human() missed", "pour: ingredients")."""
+    out = []
+    for kind in Kind:
+        g = sum(a.kind is kind for a in gold)
+        p = sum(a.kind is kind for a in predicted)
+        if g != p:
+            out.append(f"{kind.value}() {'missed' if g > p else 'added'}")
+    if out:
+        return out
+    if sorted(map(str, _strip_numbers(gold))) != sorted(map(str, _strip_numbers(predicted))):
+        return ["pour: ingredients"]
+    if _strip_numbers(gold) == _strip_numbers(predicted):
+        return ["numbers"]
+    return ["order"]
 
 
 @dataclass
@@ -49,6 +70,7 @@ class Scores:
     gold_unsupported: int = 0
     predicted_unsupported: int = 0
     wrong: list[WrongSentence] = field(default_factory=list)
+    errors: Counter[str] = field(default_factory=Counter)
 
     @staticmethod
     def _share(n: int, d: int) -> float:
@@ -65,6 +87,8 @@ class Scores:
             "predicted_coverage": round(1 - self._share(self.predicted_unsupported, self.sentences), 4),
             "sentences": self.sentences,
             "recipes": self.recipes,
+            "sentences_wrong": len(self.wrong),
+            "errors": dict(self.errors.most_common()),
         }
         if wrong:
             out["wrong"] = [w.__dict__ for w in self.wrong]
@@ -96,6 +120,7 @@ def evaluate(
             else:
                 sc.wrong.append(WrongSentence(r.id, i + 1, r.sentences[i].text, format_actions(gold),
                                               format_actions(best.actions), round(best.p, 3)))
+                sc.errors.update(differences(gold, best.actions))
             sc.sentence_correct_no_numbers += _strip_numbers(best.actions) == _strip_numbers(gold)
         gold_flat = tuple(a for acts in r.gold_sequence() for a in acts)
         joint = model.predict([s.text for s in r.sentences], ings, space)
