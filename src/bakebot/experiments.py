@@ -103,13 +103,8 @@ class Settings:
 # coverage
 
 
-def done_alone(recipe: CorpusRecipe, index: int, primitives: frozenset[str]) -> bool:
-    """Whether the robot with ``primitives`` does gold sentence ``index`` alone: every action
-    of it is one of its primitives (``human()`` never is; a sentence without actions is)."""
-    return all(done_alone_kind(a.kind, primitives) for a in recipe.sentences[index].actions or ())
-
-
 def done_alone_kind(kind: Kind, primitives: frozenset[str]) -> bool:
+    """Whether the robot with ``primitives`` does an action of ``kind`` alone (``human()`` never)."""
     return kind is not Kind.HUMAN and kind.value in primitives
 
 

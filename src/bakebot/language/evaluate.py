@@ -41,11 +41,10 @@ def differences(gold: Sequence[Action], predicted: Sequence[Action]) -> list[str
             out.append(f"{kind.value}() {'missed' if g > p else 'added'}")
     if out:
         return out
-    if sorted(map(str, _strip_numbers(gold))) != sorted(map(str, _strip_numbers(predicted))):
+    plain_gold, plain_predicted = _strip_numbers(gold), _strip_numbers(predicted)
+    if sorted(map(str, plain_gold)) != sorted(map(str, plain_predicted)):
         return ["pour: ingredients"]
-    if _strip_numbers(gold) == _strip_numbers(predicted):
-        return ["numbers"]
-    return ["order"]
+    return ["numbers"] if plain_gold == plain_predicted else ["order"]
 
 
 @dataclass

@@ -228,7 +228,7 @@ class SentenceFeatures:
 
     def _named_used(self, state: KitchenState) -> int:
         """How many of the ingredients the sentence names are already poured (0, 1, 2 or more)."""
-        return min(2, len(self.named.difference(state.unused)))
+        return min(2, len(self.named.difference(state.unused))) if self.named else 0
 
     def step_features(self, key: Key) -> tuple[str, ...]:
         cached = self._cache.get(key)

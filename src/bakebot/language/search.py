@@ -20,8 +20,6 @@ from bakebot.kitchen import Action, ActionSpace, Kind, KitchenState, actions
 from bakebot.kitchen.state import transition
 from bakebot.language.features import SentenceFeatures, SeqContext
 
-Scorer = Callable[[tuple[str, ...]], float]
-
 
 @dataclass(frozen=True, slots=True)
 class Candidate:

@@ -61,16 +61,17 @@ def clause_leads(text: str) -> tuple[tuple[int, str], ...]:
     Positions count the tokens of :func:`tokenize`, so a lead can be matched to a mention.
     """
     t = normalise(text)
+    bounds = [(m.start(), m.end()) for m in _CLAUSE_RE.finditer(t)]
     out = []
-    start = 0
-    bounds = [(m.start(), m.end()) for m in _CLAUSE_RE.finditer(t)] + [(len(t), len(t))]
-    for end, after in bounds:
-        base = word_count(t[:start])
-        for k, w in enumerate(_WORD_RE.findall(t[start:end])):
-            if w.isalpha() and w not in _NOT_LEAD:
-                out.append((base + k, stem(w)))
-                break
-        start = after
+    b, sep_end, need = 0, -1, True
+    for i, m in enumerate(_WORD_RE.finditer(t)):
+        while b < len(bounds) and bounds[b][0] <= m.start():  # a clause begins at or before this word
+            sep_end, need = bounds[b][1], True
+            b += 1
+        w = m.group()
+        if need and m.start() >= sep_end and w.isalpha() and w not in _NOT_LEAD:
+            out.append((i, stem(w)))
+            need = False
     return tuple(out)
 
 
