@@ -93,7 +93,7 @@ class Grounder:
     max_depth: int = 16
     recipe_beam: int = 2
     l2: float = 0.3
-    lexical_l2: float = 3.0
+    lexical_l2: float = 6.0
     rounds: int = 3
     negatives: int = 30
     margin: float = 8.0
