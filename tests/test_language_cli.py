@@ -95,6 +95,32 @@ def test_train_with_paper_features(tmp_path: Path) -> None:
     assert data["space"] == "paper-2012"
 
 
+def test_train_takes_both_regularisation_strengths(tmp_path: Path) -> None:
+    out = tmp_path / "reg.json"
+    code, text = invoke("train", "--corpus", str(CORPUS), "--l2", "0.5", "--lexical-l2", "2", "-o", str(out))
+    assert code == 0, text
+    config = json.loads(out.read_text(encoding="utf-8"))["config"]
+    assert (config["l2"], config["lexical_l2"]) == (0.5, 2.0)
+
+
+def test_evaluate_beam_overrides_the_models_beam_width(trained: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    ev = sys.modules["bakebot.language.evaluate"]  # the package exports a function of the same name
+    widths: list[int] = []
+    real = ev.evaluate
+
+    def spy(model: Grounder, *args: object, **kwargs: object) -> object:
+        widths.append(model.beam_width)
+        return real(model, *args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(ev, "evaluate", spy)
+    assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--beam", "3")[0] == 0
+    assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained))[0] == 0
+    assert widths == [3, Grounder.load(trained).beam_width]
+    assert runner.invoke(app, ["evaluate", "--corpus", str(CORPUS), "--beam", "0"]).exit_code == 2
+
+
 def test_evaluate_prints_the_scores_as_json(trained: Path) -> None:
     code, text = invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--json")
     assert code == 0

@@ -53,11 +53,14 @@ def train_cmd(
     corpus: Corpus = None,
     features: Annotated[str, typer.Option(help="Feature set: full or paper.")] = "full",
     seed: Annotated[int, typer.Option(help="Random seed.")] = 0,
-    l2: Annotated[float, typer.Option(help="L2 regularisation.")] = 0.3,
+    l2: Annotated[float, typer.Option(help="L2 regularisation of every weight.")] = Grounder.l2,
+    lexical_l2: Annotated[
+        float, typer.Option(help="How many times more L2 the word features get (full features).")
+    ] = Grounder.lexical_l2,
 ) -> None:
     """Train the grounding model on labelled corpora and write it as a JSON model file."""
     recipes = _load(_corpus_dirs(corpus, "bakebot/train"))
-    model = Grounder(feature_set=features, random_state=seed, l2=l2).fit(recipes)
+    model = Grounder(feature_set=features, random_state=seed, l2=l2, lexical_l2=lexical_l2).fit(recipes)
     model.save(output, data_hash(recipes))
     rounds = model.training_["rounds"]
     typer.echo(
@@ -112,6 +115,9 @@ def evaluate_cmd(
     out: Annotated[Path, typer.Option(help="Folder for PNG, JSON and the resumable cache.")] = Path("out/evaluate"),
     as_json: Annotated[bool, typer.Option("--json")] = False,
     show: Annotated[int, typer.Option(help="How many wrong sentences to list.")] = 20,
+    beam: Annotated[
+        int | None, typer.Option(min=1, help="Beam width of the sentence search (default: the model's own).")
+    ] = None,
 ) -> None:
     """Score the model (or sentence splitting) against a labelled corpus."""
     if segmentation:
@@ -129,7 +135,10 @@ def evaluate_cmd(
     from bakebot.recipe import split_sentences
 
     recipes = _load(_corpus_dirs(corpus, "bakebot/dev"))
-    sc = evaluate(load_model(model), recipes, splitter=split_sentences)
+    grounder = load_model(model)
+    if beam is not None:
+        grounder.beam_width = beam
+    sc = evaluate(grounder, recipes, splitter=split_sentences)
     d = sc.as_dict()
     if as_json:
         typer.echo(json.dumps(d, indent=2, ensure_ascii=False))
