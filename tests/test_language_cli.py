@@ -202,5 +202,22 @@ def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
     assert invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--json") == (code, out)
 
 
+def test_evaluate_folds_trains_with_the_given_regularisation(tmp_path: Path) -> None:
+    code, out = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--lexical-l2", "0", "--json")
+    assert code == 0
+    assert json.loads(out)["config"] == {"lexical_l2": 0.0}
+    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--l2", "1")
+    assert code == 0
+    assert "seed 0, full features, l2 1.0" in text
+    # each setting is its own cached job, never read back for another
+    assert len(list((tmp_path / "cache").glob("*.json"))) == 4
+
+
+def test_evaluate_refuses_regularisation_it_cannot_use(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert "add --folds" in fails(capsys, "evaluate", "--corpus", CORPUS, "--l2", "1")
+    err = fails(capsys, "evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--lexical-l2", "-1")
+    assert "lexical_l2 must be >= 0" in err
+
+
 def test_evaluate_with_one_fold_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert "at least 2 folds" in fails(capsys, "evaluate", "--folds", "1", "--corpus", CORPUS, "--out", tmp_path)

@@ -118,13 +118,20 @@ def evaluate_cmd(
     beam: Annotated[
         int | None, typer.Option(min=1, help="Beam width of the sentence search (default: the model's own).")
     ] = None,
+    l2: Annotated[float | None, typer.Option(help="With --folds: the L2 of the models trained.")] = None,
+    lexical_l2: Annotated[
+        float | None, typer.Option(help="With --folds: the word features' L2 factor of the models trained.")
+    ] = None,
 ) -> None:
     """Score the model (or sentence splitting) against a labelled corpus."""
+    config = {k: v for k, v in (("l2", l2), ("lexical_l2", lexical_l2)) if v is not None}
+    if config and folds is None:
+        raise BakebotError("--l2 and --lexical-l2 set the models --folds trains; add --folds K")
     if segmentation:
         _segmentation(_corpus_dirs(corpus, "bakebot/dev"), as_json)
         return
     if folds is not None:
-        _cross_validate(_corpus_dirs(corpus, "bakebot/train"), folds, seed, out, as_json)
+        _cross_validate(_corpus_dirs(corpus, "bakebot/train"), folds, seed, out, as_json, config)
         return
     if protocol is not None or learning_curve:
         if protocol not in (None, "paper"):
@@ -170,7 +177,7 @@ def _segmentation(dirs: list[Path], as_json: bool) -> None:
     )
 
 
-def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: bool) -> None:
+def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: bool, config: dict[str, float]) -> None:
     from bakebot.language.protocol import cross_validate
 
     recipes = _load(dirs)
@@ -179,12 +186,13 @@ def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: boo
         if not as_json:
             typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)  # type: ignore[attr-defined]
 
-    res = cross_validate(recipes, k=k, seed=seed, cache=out / "cache", progress=progress)
+    res = cross_validate(recipes, k=k, seed=seed, cache=out / "cache", progress=progress, config=config)
     if as_json:
         typer.echo(json.dumps(res, indent=2))
         return
     f = res["full"]
-    typer.echo(f"{k}-fold cross-validation over {res['recipes']} recipes, seed {seed}, full features")
+    settings = "".join(f", {name} {value}" for name, value in res["config"].items())
+    typer.echo(f"{k}-fold cross-validation over {res['recipes']} recipes, seed {seed}, full features{settings}")
     typer.echo(f"{'sentences right, all folds':36}{f['sentences_right']}/{f['sentences']} "
                f"({f['sentences_right'] / f['sentences']:.1%})")
     typer.echo(f"{'sentence accuracy, mean (std)':36}{f['sentence_accuracy']['mean']:.1%} "

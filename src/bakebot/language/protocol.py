@@ -11,7 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,10 +37,11 @@ class Job:
     train: tuple[str, ...]
     test: tuple[str, ...]
     seed: int
+    config: tuple[tuple[str, Any], ...] = ()  # Grounder settings other than its defaults
 
     def key(self) -> str:
         # The code's hash is part of the key: results of other code are not reused.
-        h = hashlib.sha256(json.dumps([self.train, self.test, code_hash()]).encode()).hexdigest()[:10]
+        h = hashlib.sha256(json.dumps([self.train, self.test, code_hash(), self.config]).encode()).hexdigest()[:10]
         return f"{self.feature_set}-s{self.split}-n{self.size}-seed{self.seed}-{h}"
 
 
@@ -74,7 +75,7 @@ def _init(recipes: dict[str, CorpusRecipe]) -> None:
 
 
 def _run(job: Job) -> dict[str, Any]:
-    model = Grounder(feature_set=job.feature_set, random_state=job.seed)
+    model = Grounder(feature_set=job.feature_set, random_state=job.seed, **dict(job.config))
     model.fit([_RECIPES[i] for i in job.train])
     # The 2012 corpus has no instruction text of its own: recipes are scored on its sentences.
     sc = evaluate(model, [_RECIPES[i] for i in job.test], splitter=None)
@@ -148,14 +149,25 @@ def cross_validate(
     cache: Path | None = None,
     workers: int | None = None,
     progress: Callable[[Job, dict[str, Any]], None] | None = None,
+    config: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
     """``k``-fold cross-validation over recipes: mean and spread over the folds, and the
-    share of all sentences right (each sentence scored once, on its gold sentence boundaries)."""
+    share of all sentences right (each sentence scored once, on its gold sentence boundaries).
+
+    ``config`` sets :class:`Grounder` parameters (``l2``, ``lexical_l2``, ``beam_width``, ...)
+    for every fold's model, to compare settings on the same folds."""
+    settings = tuple(sorted((config or {}).items()))
+    for fs in feature_sets:
+        Grounder(feature_set=fs, **dict(settings))  # a bad setting fails here, not in a worker
     ids = sorted(r.id for r in recipes)
     parts = folds(ids, k, seed)
-    jobs = [Job(fs, f, len(tr), tuple(tr), tuple(te), seed) for fs in feature_sets for f, (tr, te) in enumerate(parts)]
+    jobs = [
+        Job(fs, f, len(tr), tuple(tr), tuple(te), seed, settings)
+        for fs in feature_sets
+        for f, (tr, te) in enumerate(parts)
+    ]
     res = run_jobs(jobs, recipes, cache, workers, progress)
-    out: dict[str, Any] = {"folds": k, "seed": seed, "recipes": len(ids)}
+    out: dict[str, Any] = {"folds": k, "seed": seed, "recipes": len(ids), "config": dict(settings)}
     for fs in feature_sets:
         values = [res[j.key()] for j in jobs if j.feature_set == fs]
         total = {n: sum(v[n] for v in values) for n in ("sentences", "sentences_right")}
