@@ -33,6 +33,7 @@ from bakebot.kitchen import (
     scrape,
     wait,
 )
+from bakebot.kitchen.state import transition
 
 ingredient_ids = st.lists(
     st.from_regex(r"[a-z]{1,6}(-[a-z0-9]{1,3})?", fullmatch=True), min_size=0, max_size=6, unique=True
@@ -270,3 +271,50 @@ def test_describe_is_one_line() -> None:
     s = run(KitchenState.initial(["flour"]), [preheat(350), pour("flour"), mix()])
     line = s.describe()
     assert "\n" not in line and "bowl=[flour] mixed" in line and "oven=350F" in line
+
+
+# A state where every field differs from its default, so a field an action should leave
+# alone cannot be mistaken for one it resets.
+BUSY = KitchenState(
+    unused=("flour", "salt"), bowl=("butter",), mixed=True, pan=("eggs",), greased=True, baked=True,
+    oven=("tray",), preheated=True, oven_temp=350, elapsed=7, asked=2, ingredients=("flour", "salt", "butter", "eggs"),
+)
+
+
+@pytest.mark.parametrize(
+    ("action", "changes"),
+    [
+        (pour("flour"), {"unused": ("salt",), "bowl": ("butter", "flour"), "mixed": False}),
+        (mix(), {"mixed": True}),
+        (scrape(), {"bowl": (), "pan": ("eggs", "butter"), "mixed": False}),
+        (preheat(375), {"oven_temp": 375}),
+        (preheat(), {"oven_temp": None}),
+        (bake(30), {"elapsed": 37}),
+        (wait(5), {"elapsed": 12}),
+        (wait(), {}),
+        (grease(), {}),
+        (human(), {"asked": 3}),
+    ],
+)
+def test_each_action_changes_only_its_own_fields(action: Action, changes: dict[str, object]) -> None:
+    after = transition(BUSY, action, EXTENDED)
+    for name in KitchenState.__dataclass_fields__:
+        assert getattr(after, name) == changes.get(name, getattr(BUSY, name)), name
+
+
+def test_a_first_bake_and_a_first_grease_set_their_flags() -> None:
+    s = KitchenState(unused=(), pan=("batter",), preheated=True, ingredients=("batter",))
+    assert transition(s, bake(), EXTENDED).baked and transition(s, bake(), EXTENDED).elapsed == 0
+    assert transition(KitchenState.initial(["a"]), grease(), EXTENDED).greased
+    assert transition(KitchenState.initial(["a"]), grease(), LEGACY_2012) == KitchenState.initial(["a"])
+
+
+def test_pourable_limits_the_pours_offered_and_nothing_else() -> None:
+    s = KitchenState(
+        unused=("flour", "salt", "sugar"), bowl=("butter",), ingredients=("flour", "salt", "sugar", "butter")
+    )
+    every = list(actions(s, EXTENDED))
+    some = list(actions(s, EXTENDED, pourable={"sugar", "butter", "flour"}))
+    assert [a for a in some if a.kind is Kind.POUR] == [pour("flour"), pour("sugar")]
+    assert [a for a in some if a.kind is not Kind.POUR] == [a for a in every if a.kind is not Kind.POUR]
+    assert [a for a in actions(s, EXTENDED, pourable=()) if a.kind is Kind.POUR] == []

@@ -32,6 +32,10 @@ class Kind(enum.Enum):
     MELT = "melt"
     LINE = "line"
 
+    # Members are singletons: hash by identity, in C, not by name in Python (an action's
+    # kind is hashed in every cache look-up of the search).
+    __hash__ = object.__hash__
+
 
 #: kinds that take an ingredient id
 ID_KINDS = frozenset({Kind.POUR})

@@ -10,8 +10,8 @@ one mixing bowl, one pan and one oven.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
-from dataclasses import dataclass, field, replace
+from collections.abc import Collection, Iterable, Iterator
+from dataclasses import dataclass, field
 
 from bakebot.errors import PreconditionError
 from bakebot.kitchen.actions import LEGACY_KINDS, Action, Kind
@@ -149,29 +149,36 @@ def apply(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) ->
 def transition(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) -> KitchenState:
     """The state after ``action`` without checking it: for searches over :func:`actions` only."""
     kind = action.kind
+    s = state
+    # Built field by field rather than with dataclasses.replace, which is twice as slow:
+    # this is the inner loop of the language model's search.
     if kind is Kind.POUR:
         ing = str(action.arg)
-        return replace(
-            state, unused=tuple(i for i in state.unused if i != ing), bowl=(*state.bowl, ing), mixed=False
-        )
+        return KitchenState(tuple(i for i in s.unused if i != ing), (*s.bowl, ing), False, s.pan, s.greased,
+                            s.baked, s.oven, s.preheated, s.oven_temp, s.elapsed, s.asked, s.ingredients)
     if kind is Kind.MIX:
-        return replace(state, mixed=True)
+        return KitchenState(s.unused, s.bowl, True, s.pan, s.greased, s.baked, s.oven, s.preheated, s.oven_temp,
+                            s.elapsed, s.asked, s.ingredients)
     if kind is Kind.SCRAPE:
-        return replace(state, pan=(*state.pan, *state.bowl), bowl=(), mixed=False)
+        return KitchenState(s.unused, (), False, (*s.pan, *s.bowl), s.greased, s.baked, s.oven, s.preheated,
+                            s.oven_temp, s.elapsed, s.asked, s.ingredients)
     if kind is Kind.PREHEAT:
         temp = action.arg if isinstance(action.arg, int | float) else None
-        return replace(state, preheated=True, oven_temp=temp)
-    if kind is Kind.BAKE:
+        return KitchenState(s.unused, s.bowl, s.mixed, s.pan, s.greased, s.baked, s.oven, True, temp, s.elapsed,
+                            s.asked, s.ingredients)
+    if kind is Kind.BAKE or kind is Kind.WAIT:
         minutes = action.arg if isinstance(action.arg, int | float) else 0
-        return replace(state, baked=True, elapsed=state.elapsed + minutes)
+        return KitchenState(s.unused, s.bowl, s.mixed, s.pan, s.greased, s.baked or kind is Kind.BAKE, s.oven,
+                            s.preheated, s.oven_temp, s.elapsed + minutes, s.asked, s.ingredients)
     if kind is Kind.GREASE:
-        return replace(state, greased=True) if space.grease_needs_empty_pan else state
-    if kind is Kind.WAIT:
-        minutes = action.arg if isinstance(action.arg, int | float) else 0
-        return replace(state, elapsed=state.elapsed + minutes)
+        if not space.grease_needs_empty_pan:
+            return s
+        return KitchenState(s.unused, s.bowl, s.mixed, s.pan, True, s.baked, s.oven, s.preheated, s.oven_temp,
+                            s.elapsed, s.asked, s.ingredients)
     if kind is Kind.HUMAN:
-        return replace(state, asked=state.asked + 1)
-    return state  # the 2012 no-ops
+        return KitchenState(s.unused, s.bowl, s.mixed, s.pan, s.greased, s.baked, s.oven, s.preheated, s.oven_temp,
+                            s.elapsed, s.asked + 1, s.ingredients)
+    return s  # the 2012 no-ops
 
 
 def actions(
@@ -179,29 +186,38 @@ def actions(
     space: ActionSpace = EXTENDED,
     temperatures: Iterable[int] = (),
     minutes: Iterable[int] = (),
+    pourable: Collection[str] | None = None,
 ) -> Iterator[Action]:
     """Every action allowed in ``state``.
 
     Numeric arguments are open-ended, so ``preheat``, ``bake`` and ``wait`` are offered
     without a number and with each of the candidate ``temperatures`` or ``minutes``
-    (read from the text by the language model).
+    (read from the text by the language model). ``pourable``, when given, limits the
+    pours to those ingredients (the ones a sentence can mean).
     """
     temps = tuple(dict.fromkeys(temperatures))
     mins = tuple(dict.fromkeys(minutes))
-    return iter(_allowed(state, space, temps, mins))
+    return iter(_allowed(state, space, temps, mins, pourable))
 
 
 _SIMPLE = {k: Action(k) for k in Kind}
 
 
 def _allowed(
-    state: KitchenState, space: ActionSpace, temps: tuple[int, ...], mins: tuple[int, ...]
+    state: KitchenState,
+    space: ActionSpace,
+    temps: tuple[int, ...],
+    mins: tuple[int, ...],
+    pourable: Collection[str] | None,
 ) -> list[Action]:
     # The same rules as check(), decided once per state rather than once per action.
     kinds = space.kinds
     out: list[Action] = []
     if Kind.POUR in kinds:
-        out += [Action(Kind.POUR, i) for i in state.unused]
+        if pourable is None:
+            out += [Action(Kind.POUR, i) for i in state.unused]
+        else:
+            out += [Action(Kind.POUR, i) for i in state.unused if i in pourable]
     if state.bowl and Kind.MIX in kinds:
         out.append(_SIMPLE[Kind.MIX])
     if Kind.SCRAPE in kinds and (state.bowl or not space.scrape_needs_bowl):

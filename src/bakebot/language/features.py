@@ -99,12 +99,17 @@ class SentenceFeatures:
     n_mixwords: int = field(init=False)
     n_waitwords: int = field(init=False)
     _num_ctx: dict[int, tuple[str, ...]] = field(init=False)
+    paper: bool = field(init=False)  # the paper's features only
+    _anchors: dict[Action, tuple[int | None, int | None, int | None]] = field(init=False)
     _cache: dict[Key, tuple[str, ...]] = field(init=False)
+    _static_cache: dict[Key, tuple[str, ...]] = field(init=False)
     _stop_cache: dict[Key, tuple[str, ...]] = field(init=False)
 
     def __post_init__(self) -> None:
         if self.feature_set not in FEATURE_SETS:
             raise ValueError(f"feature_set must be one of {FEATURE_SETS}, got {self.feature_set!r}")
+        self.paper = self.feature_set == "paper"
+        self._anchors = {}
         tokens = tokenize(self.text)
         stems = [t.stem for t in tokens]
         self.bow = tuple(sorted({s for s in stems if not s[0].isdigit()}))
@@ -147,14 +152,11 @@ class SentenceFeatures:
             before = [s for s in stems[max(0, m.word_index - 5) : m.word_index] if s not in STOPWORDS and s.isalpha()]
             self._num_ctx[m.word_index] = tuple(before[-3:])
         self._cache = {}
+        self._static_cache = {}
         self._stop_cache = {}
         # Candidate generation: a sentence that names no group ("the dry ingredients", "the
         # rest", "the mixture") pours only what it names; the model scores among those.
         self.pourable = None if self.cues or self.paper else frozenset(i for _, i in self.mentioned)
-
-    @property
-    def paper(self) -> bool:
-        return self.feature_set == "paper"
 
     def temperature_values(self) -> list[int]:
         return [m.value for m in self.temps]
@@ -172,6 +174,12 @@ class SentenceFeatures:
 
     def anchors(self, action: Action) -> tuple[int | None, int | None, int | None]:
         """(text anchor, list index of an unmentioned pour, number position)."""
+        got = self._anchors.get(action)
+        if got is None:
+            got = self._anchors[action] = self._find_anchors(action)
+        return got
+
+    def _find_anchors(self, action: Action) -> tuple[int | None, int | None, int | None]:
         if action.kind is Kind.POUR:
             m = self.mentions.get(str(action.arg))
             if m is not None and m.kind != NONE:
@@ -197,19 +205,26 @@ class SentenceFeatures:
             order = "linc" if list_index > ctx.list_index else "ldec"
         extra: tuple[Any, ...] = ()
         if kind is Kind.POUR:
+            unused = state.unused
             twins = self.twins.get(str(action.arg), ())
             skipped = 0
             if anchor is not None:
                 low = ctx.anchor
-                skipped = sum(1 for p, i in self.mentioned if low < p < anchor and i in state.unused)
+                for p, i in self.mentioned:  # named between the last anchor and this one, not poured
+                    if low < p < anchor and i in unused:
+                        skipped += 1
             lskip = -1
             if list_index is not None:
-                lskip = min(2, sum(1 for u in state.unused if ctx.list_index < self.list_pos.get(u, -1) < list_index))
+                lskip = 0
+                low, pos = ctx.list_index, self.list_pos
+                for u in unused:  # listed between the last unnamed pour and this one, not poured
+                    if low < pos.get(u, -1) < list_index:
+                        lskip += 1
             extra = (
-                bool(twins) and any(t not in state.unused for t in twins),
+                bool(twins) and any(t not in unused for t in twins),
                 min(skipped, 2),
                 anchor is not None and anchor in ctx.anchors_used,
-                lskip,
+                min(lskip, 2),
             )
         elif kind is Kind.WAIT:
             extra = (min(ctx.n_wait, 2),)
@@ -233,7 +248,10 @@ class SentenceFeatures:
     def step_features(self, key: Key) -> tuple[str, ...]:
         cached = self._cache.get(key)
         if cached is None:
-            cached = self._paper_step(key) if self.paper else self._full_step(key)
+            if self.paper:
+                cached = self._paper_step(key)
+            else:
+                cached = self.static_features(self.static_key(key)) + self.context_features(key)
             self._cache[key] = cached
         return cached
 
@@ -246,23 +264,47 @@ class SentenceFeatures:
             out += [f"{action}|w={w}" for w in self.bow]
         return tuple(out)
 
-    def _full_step(self, key: Key) -> tuple[str, ...]:
+    # A ``full`` step's features are a static part, which depends only on the action (its
+    # kind, and a pour's ingredient) and on whether its kind is new in the sequence (the
+    # sentence's words), and a context part (previous action, text order, kitchen state).
+    # The static part is the long one, so it is built and scored once per sentence.
+
+    @staticmethod
+    def static_key(key: Key) -> Key:
+        action, first = key[0], key[1]
+        return (action if action.kind is Kind.POUR else action.kind, first)
+
+    def static_features(self, skey: Key) -> tuple[str, ...]:
+        cached = self._static_cache.get(skey)
+        if cached is None:
+            what, first = skey
+            kind = what.kind if isinstance(what, Action) else what
+            k = kind.value
+            out = [f"{k}|bias", f"{k}|first={first}"]
+            if first:
+                out += [f"{k}|w={w}" for w in self.bow]
+                out += [f"{k}|cls={c}" for c in self.classes]
+                out += [f"{k}|lead={v}" for v in self.leads]
+                out += [f"{k}|leadcls={c}" for c in self.lead_classes]
+                if kind in (Kind.HUMAN, Kind.WAIT, Kind.SCRAPE):
+                    out += [f"{k}|bi={b}" for b in self.bigrams]
+            if kind is Kind.POUR:
+                out += self._pour_static(str(what.arg))
+            cached = self._static_cache[skey] = tuple(out)
+        return cached
+
+    def context_features(self, key: Key) -> tuple[str, ...]:
+        """The features of a ``full`` step besides its :meth:`static_features`."""
         action, first, prev, order, used, length, extra = key
         k = action.kind.value
-        out = [f"{k}|bias", f"{k}|prev={prev}", f"{k}|first={first}", f"{k}|len={length}"]
-        if first:
-            out += [f"{k}|w={w}" for w in self.bow]
-            out += [f"{k}|cls={c}" for c in self.classes]
-            out += [f"{k}|lead={v}" for v in self.leads]
-            out += [f"{k}|leadcls={c}" for c in self.lead_classes]
-            if action.kind in (Kind.HUMAN, Kind.WAIT, Kind.SCRAPE):
-                out += [f"{k}|bi={b}" for b in self.bigrams]
+        out = [f"{k}|prev={prev}", f"{k}|len={length}"]
         if order != "na":
             out.append(f"{k}|ord={order}")
             out.append(f"{k}|ord={order}|prev={prev}")
         if action.kind is Kind.POUR:
             twin, skipped, samepos, lskip = extra
-            out += self._pour(str(action.arg), prev, order, twin)
+            mk = self._mention(str(action.arg)).kind
+            out += [f"pour|m={mk}|prev={prev}", f"pour|m={mk}|ord={order}", f"pour|m={mk}|twin={twin}"]
             out += [f"pour|skip={skipped}", f"pour|skip={skipped}|ord={order}", f"pour|samepos={samepos}"]
             if lskip >= 0:
                 out += [f"pour|lskip={lskip}", *(f"pour|lskip={lskip}|cue={c}" for c in self.cues)]
@@ -286,18 +328,18 @@ class SentenceFeatures:
             out.append(f"grease|greased={extra[0]}")
         return tuple(out)
 
-    def _pour(self, iid: str, prev: str, order: str, twin: bool) -> list[str]:
-        m = self.mentions.get(iid, Mention(NONE, None, "", False, False))
+    def _mention(self, iid: str) -> Mention:
+        return self.mentions.get(iid, _NO_MENTION)
+
+    def _pour_static(self, iid: str) -> list[str]:
+        m = self._mention(iid)
         w = self.words.get(iid)
         mk = m.kind
         out = [
             f"pour|m={mk}",
             f"pour|m={mk}|sh={m.shadowed}",
             f"pour|m={mk}|pre={m.pre}",
-            f"pour|m={mk}|prev={prev}",
-            f"pour|m={mk}|ord={order}",
             f"pour|m={mk}|exc={m.after_except}",
-            f"pour|m={mk}|twin={twin}",
             f"pour|m={mk}|mw={min(self.n_mixwords, 2)}",
             # a name where a clause's verb stands: "cream the butter", "whip the cream cheese"
             f"pour|m={mk}|verb={m.position in self.lead_positions}",
@@ -390,6 +432,7 @@ class SentenceFeatures:
         return result
 
 
+_NO_MENTION = Mention(NONE, None, "", False, False)
 _CUE_WORDS = frozenset(w for need, _ in CUES.values() for w in need)
 
 __all__ = ["CATEGORIES", "FEATURE_SETS", "SentenceFeatures", "SeqContext"]

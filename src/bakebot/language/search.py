@@ -13,6 +13,7 @@ from __future__ import annotations
 import heapq
 import itertools
 import math
+import operator
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass
 
@@ -36,6 +37,7 @@ class ScoreCache:
         self.sf = sf
         self.weights = weights
         self._steps: dict[Hashable, float] = {}
+        self._static: dict[Hashable, float] = {}
         self._stops: dict[Hashable, float] = {}
 
     def _sum(self, feats: tuple[str, ...]) -> float:
@@ -45,7 +47,14 @@ class ScoreCache:
         key = self.sf.step_key(state, action, ctx)
         s = self._steps.get(key)
         if s is None:
-            s = self._sum(self.sf.step_features(key))
+            if self.sf.paper:
+                s = self._sum(self.sf.step_features(key))
+            else:
+                skey = self.sf.static_key(key)
+                static = self._static.get(skey)
+                if static is None:
+                    static = self._static[skey] = self._sum(self.sf.static_features(skey))
+                s = static + self._sum(self.sf.context_features(key))
             self._steps[key] = s
         return s
 
@@ -83,7 +92,7 @@ def search_sentence(
     done: dict[tuple[Action, ...], Candidate] = {}
     best_done = -math.inf
     for d in range(depth + 1):
-        scored: list[tuple[float, int, Action]] = []
+        scored: list[tuple[float, float, int, Action]] = []
         if frontier[0][0] < best_done - margin:
             break  # no partial sequence is within reach of the best finished one
         for n, (score, acts, state, ctx) in enumerate(frontier):
@@ -93,16 +102,15 @@ def search_sentence(
                 best_done = max(best_done, total)
             if d == depth:
                 continue
-            for a in actions(state, space, temps, mins):
-                if pourable is not None and a.kind is Kind.POUR and a.arg not in pourable:
-                    continue
-                scored.append((score + cache.step(state, a, ctx), n, a))
+            for a in actions(state, space, temps, mins, pourable):
+                s = score + cache.step(state, a, ctx)
+                scored.append((round(s, 9), s, n, a))
         if not scored:
             break
         # stable: ties (to rounding) keep the order of generation, pours in list order first
-        best = heapq.nlargest(beam, scored, key=lambda t: round(t[0], 9))
+        best = heapq.nlargest(beam, scored, key=_ROUNDED)
         nxt: list[Item] = []
-        for s, n, a in best:
+        for _, s, n, a in best:
             _, acts, state, ctx = frontier[n]
             anchor, list_index, number = sf.anchors(a)
             nxt.append((s, (*acts, a), transition(state, a, space), ctx.after(a, anchor, list_index, number)))
@@ -118,6 +126,8 @@ def search_sentence(
     z = sum(weights)
     return [Candidate(c.actions, c.score, c.state, w / z) for c, w in zip(cands, weights, strict=True)]
 
+
+_ROUNDED = operator.itemgetter(0)
 
 #: the kitchen's own order of action kinds, which breaks exact ties between reorderings
 _KIND_ORDER = {k: n for n, k in enumerate((Kind.GREASE, Kind.POUR, Kind.MIX, Kind.SCRAPE, Kind.PREHEAT, Kind.BAKE,
