@@ -13,6 +13,7 @@ from bakebot.kitchen import (
     ActionSpace,
     Kind,
     KitchenState,
+    actions,
     bake,
     grease,
     mix,
@@ -22,7 +23,7 @@ from bakebot.kitchen import (
     scrape,
 )
 from bakebot.language import Grounder, load_model
-from bakebot.language.features import SentenceFeatures
+from bakebot.language.features import SentenceFeatures, SeqContext
 from bakebot.language.model import recipe_words
 from bakebot.language.search import Candidate, RecipePath, ScoreCache, search_recipe, search_sentence
 
@@ -214,3 +215,24 @@ def test_reorderings_that_tie_go_to_the_kitchen_order() -> None:
     assert cands[0].actions == (scrape(), bake(60))
     tied = [c.actions for c in cands if round(c.score, 9) == round(cands[0].score, 9)]
     assert (bake(60), scrape()) in tied
+
+
+@pytest.mark.parametrize("index", range(len(SENTENCES)))
+@pytest.mark.parametrize("feature_set", ["paper", "full"])
+def test_cached_scores_are_the_weights_of_the_features(model: Grounder, index: int, feature_set: str) -> None:
+    """The cache scores a step's static and context parts apart; the sum is its features' weight."""
+    sf = SentenceFeatures(SENTENCES[index], recipe_words(INGREDIENTS), feature_set)
+    w = model.weights_
+    cache = ScoreCache(sf, w)
+    state, ctx, checked = gold_prefix_state(index), SeqContext(), 0
+    for _ in range(4):  # a few steps deep, every offered action at each
+        offered = list(actions(state, EXTENDED, sf.temperature_values(), sf.minute_values()))
+        for a in offered:
+            expected = sum(w.get(f, 0.0) for f in sf.step_features(sf.step_key(state, a, ctx)))
+            assert cache.step(state, a, ctx) == pytest.approx(expected, abs=1e-9), str(a)
+            checked += 1
+        assert cache.stop(state, ctx) == pytest.approx(sum(w.get(f, 0.0) for f in sf.stop_features(state, ctx)))
+        a = offered[-1] if len(offered) < 3 else offered[1]
+        ctx = ctx.after(a, *sf.anchors(a))
+        state = run(state, [a])
+    assert checked > 10
