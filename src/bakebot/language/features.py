@@ -104,6 +104,8 @@ class SentenceFeatures:
     _cache: dict[Key, tuple[str, ...]] = field(init=False)
     _static_cache: dict[Key, tuple[str, ...]] = field(init=False)
     _stop_cache: dict[Key, tuple[str, ...]] = field(init=False)
+    _left_cache: dict[tuple[str, ...], tuple[str, ...]] = field(init=False)
+    _fixed_cache: dict[Key, tuple[str, ...]] = field(init=False)
 
     def __post_init__(self) -> None:
         if self.feature_set not in FEATURE_SETS:
@@ -154,6 +156,8 @@ class SentenceFeatures:
         self._cache = {}
         self._static_cache = {}
         self._stop_cache = {}
+        self._left_cache = {}
+        self._fixed_cache = {}
         # Candidate generation: a sentence that names no group ("the dry ingredients", "the
         # rest", "the mixture") pours only what it names; the model scores among those.
         self.pourable = None if self.cues or self.paper else frozenset(i for _, i in self.mentioned)
@@ -393,9 +397,39 @@ class SentenceFeatures:
         if key is None:
             return ()
         cached = self._stop_cache.get(key)
+        if cached is None:
+            cached = self._stop_cache[key] = self.stop_fixed_features(key[1:]) + self.stop_left_features(key[0])
+        return cached
+
+    # A stop's features are those of what is left unpoured (its key's first part) and the
+    # rest; each part is built once per sentence and scored apart by the search's cache.
+
+    def stop_left_features(self, unused: tuple[str, ...]) -> tuple[str, ...]:
+        """The features of the ingredients a stopping sequence leaves unpoured."""
+        cached = self._left_cache.get(unused)
         if cached is not None:
             return cached
-        unused, prev, length, times_used, temps_used, bowl, mixed, preheated, asked, waited, scraped, used = key
+        out: list[str] = []
+        for iid in unused:
+            m = self.mentions.get(iid)
+            if m is None or m.kind == NONE:
+                continue
+            out += [f"stop|left|m={m.kind}|sh={m.shadowed}|exc={m.after_except}", f"stop|left|m={m.kind}|pre={m.pre}"]
+        if self.cues:
+            unused_cats = {c for iid in unused if iid in self.words for c in self.words[iid].categories}
+            for c in self.cues:
+                target = CUES[c][1]
+                if (target is None and unused) or (target is not None and target in unused_cats):
+                    out.append(f"stop|leftcue={c}")
+        result = self._left_cache[unused] = tuple(out)
+        return result
+
+    def stop_fixed_features(self, fkey: Key) -> tuple[str, ...]:
+        """The features of a stop besides :meth:`stop_left_features` (``fkey``: its key less ``unused``)."""
+        cached = self._fixed_cache.get(fkey)
+        if cached is not None:
+            return cached
+        prev, length, times_used, temps_used, bowl, mixed, preheated, asked, waited, scraped, used = fkey
         out = [f"stop|prev={prev}", f"stop|len={length}"]
         # what the sentence's words ask for that the sequence does not do
         for flag, name in ((asked, "human"), (waited, "wait"), (scraped, "scrape")):
@@ -412,23 +446,12 @@ class SentenceFeatures:
             out += [f"empty|cls={c}" for c in self.classes]
             out += [f"empty|lead={v}" for v in self.leads]
             out += [f"empty|bi={b}" for b in self.bigrams]
-        for iid in unused:
-            m = self.mentions.get(iid)
-            if m is None or m.kind == NONE:
-                continue
-            out += [f"stop|left|m={m.kind}|sh={m.shadowed}|exc={m.after_except}", f"stop|left|m={m.kind}|pre={m.pre}"]
-        unused_cats = {c for iid in unused if iid in self.words for c in self.words[iid].categories}
-        for c in self.cues:
-            target = CUES[c][1]
-            if (target is None and unused) or (target is not None and target in unused_cats):
-                out.append(f"stop|leftcue={c}")
         if self.times and not times_used:
             out.append("stop|time_unused")
         if self.temps and not temps_used:
             out.append(f"stop|temp_unused|heated={preheated}")
         out.append(f"stop|bowl={bowl}|mixed={mixed}|mw={min(self.n_mixwords, 2)}")
-        result = tuple(out)
-        self._stop_cache[key] = result
+        result = self._fixed_cache[fkey] = tuple(out)
         return result
 
 

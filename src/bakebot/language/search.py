@@ -39,6 +39,8 @@ class ScoreCache:
         self._steps: dict[Hashable, float] = {}
         self._static: dict[Hashable, float] = {}
         self._stops: dict[Hashable, float] = {}
+        self._left: dict[Hashable, float] = {}
+        self._fixed: dict[Hashable, float] = {}
 
     def _sum(self, feats: tuple[str, ...]) -> float:
         return sum(map(self.weights.get, feats, itertools.repeat(0.0)))
@@ -62,7 +64,17 @@ class ScoreCache:
         key = self.sf.stop_key(state, ctx)
         s = self._stops.get(key)
         if s is None:
-            s = self._sum(self.sf.stop_features_for(key))
+            if key is None:
+                s = 0.0
+            else:
+                unused, fkey = key[0], key[1:]
+                left = self._left.get(unused)
+                if left is None:
+                    left = self._left[unused] = self._sum(self.sf.stop_left_features(unused))
+                fixed = self._fixed.get(fkey)
+                if fixed is None:
+                    fixed = self._fixed[fkey] = self._sum(self.sf.stop_fixed_features(fkey))
+                s = left + fixed
             self._stops[key] = s
         return s
 
