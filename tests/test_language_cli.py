@@ -121,6 +121,27 @@ def test_evaluate_beam_overrides_the_models_beam_width(trained: Path, monkeypatc
     assert runner.invoke(app, ["evaluate", "--corpus", str(CORPUS), "--beam", "0"]).exit_code == 2
 
 
+def test_evaluate_margin_overrides_the_models_margin(trained: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    ev = sys.modules["bakebot.language.evaluate"]
+    margins: list[float] = []
+    real = ev.evaluate
+
+    def spy(model: Grounder, *args: object, **kwargs: object) -> object:
+        margins.append(model.margin)
+        return real(model, *args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(ev, "evaluate", spy)
+    assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--margin", "2.5")[0] == 0
+    assert margins == [2.5]
+
+
+def test_evaluate_refuses_a_margin_that_is_not_positive(capsys: pytest.CaptureFixture[str]) -> None:
+    for bad in ("0", "-1", "nan"):
+        assert "--margin must be > 0" in fails(capsys, "evaluate", "--corpus", CORPUS, "--margin", bad)
+
+
 def test_evaluate_prints_the_scores_as_json(trained: Path) -> None:
     code, text = invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--json")
     assert code == 0
@@ -209,8 +230,10 @@ def test_evaluate_folds_trains_with_the_given_regularisation(tmp_path: Path) -> 
     code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--l2", "1")
     assert code == 0
     assert "seed 0, full features, l2 1.0" in text
+    code, out = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--margin", "3", "--json")
+    assert json.loads(out)["config"] == {"margin": 3.0}
     # each setting is its own cached job, never read back for another
-    assert len(list((tmp_path / "cache").glob("*.json"))) == 4
+    assert len(list((tmp_path / "cache").glob("*.json"))) == 6
 
 
 def test_evaluate_refuses_regularisation_it_cannot_use(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

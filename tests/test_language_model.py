@@ -72,6 +72,8 @@ def gold_hits(model: Grounder, recipes: list[CorpusRecipe]) -> tuple[int, int]:
         ("rounds", 0),
         ("negatives", 0),
         ("l2", -0.1),
+        ("margin", 0.0),
+        ("margin", float("nan")),
     ],
 )
 def test_constructor_errors_name_the_parameter(name: str, value: object) -> None:

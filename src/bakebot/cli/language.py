@@ -122,11 +122,20 @@ def evaluate_cmd(
     lexical_l2: Annotated[
         float | None, typer.Option(help="With --folds: the word features' L2 factor of the models trained.")
     ] = None,
+    margin: Annotated[
+        float | None,
+        typer.Option(help="Score margin that ends a prediction's search early (default: the model's own; "
+                     "with --folds: of the models trained)."),
+    ] = None,
 ) -> None:
     """Score the model (or sentence splitting) against a labelled corpus."""
     config = {k: v for k, v in (("l2", l2), ("lexical_l2", lexical_l2)) if v is not None}
     if config and folds is None:
         raise BakebotError("--l2 and --lexical-l2 set the models --folds trains; add --folds K")
+    if margin is not None:
+        if not margin > 0:
+            raise BakebotError(f"--margin must be > 0; got {margin}")
+        config["margin"] = margin
     if segmentation:
         _segmentation(_corpus_dirs(corpus, "bakebot/dev"), as_json)
         return
@@ -145,6 +154,8 @@ def evaluate_cmd(
     grounder = load_model(model)
     if beam is not None:
         grounder.beam_width = beam
+    if margin is not None:
+        grounder.margin = margin
     sc = evaluate(grounder, recipes, splitter=split_sentences)
     d = sc.as_dict()
     if as_json:

@@ -85,6 +85,11 @@ class Grounder:
     get ``lexical_l2`` times more with ``full`` features, since they are many and each is
     seen rarely (the ``paper`` features are all word features: one penalty for all).
     Words that lead a clause count as word features too.
+
+    ``margin`` cuts a prediction's search once its best partial sequence scores that far
+    below the best finished one (training searches without the cut). It was chosen with
+    4-fold cross-validation over train and dev: 8, 6, 4 and 3 got 1085, 1086, 1084 and
+    1079 of 1403 sentences right, and 6 parses recipes about 30% faster than 8.
     """
 
     feature_set: str = "full"
@@ -96,7 +101,7 @@ class Grounder:
     lexical_l2: float = 6.0
     rounds: int = 3
     negatives: int = 30
-    margin: float = 8.0
+    margin: float = 6.0
     paper_negatives: bool = False
     random_state: int = 0
     weights_: dict[str, float] = field(default_factory=dict, repr=False)
@@ -109,6 +114,8 @@ class Grounder:
         for name in ("beam_width", "depth", "max_depth", "recipe_beam", "rounds", "negatives"):
             if getattr(self, name) < 1:
                 raise ModelError(f"{name} must be at least 1; got {getattr(self, name)}")
+        if not self.margin > 0:
+            raise ModelError(f"margin must be > 0; got {self.margin}")
         if self.l2 < 0 or self.lexical_l2 < 0:
             raise ModelError(f"l2 and lexical_l2 must be >= 0; got {self.l2} and {self.lexical_l2}")
 
