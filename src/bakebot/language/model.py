@@ -87,9 +87,9 @@ class Grounder:
     Words that lead a clause count as word features too.
 
     ``margin`` cuts a prediction's search once its best partial sequence scores that far
-    below the best finished one (training searches without the cut). It was chosen with
-    4-fold cross-validation over train and dev: 8, 6, 4 and 3 got 1085, 1086, 1084 and
-    1079 of 1403 sentences right, and 6 parses recipes about 30% faster than 8.
+    below the best finished one (training searches without the cut). 6 was chosen by
+    4-fold cross-validation over train and dev (``bakebot evaluate --folds 4 --margin X``,
+    shown in the README): it gets as many sentences right as 8 and parses faster.
     """
 
     feature_set: str = "full"
