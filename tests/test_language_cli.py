@@ -103,37 +103,34 @@ def test_train_takes_both_regularisation_strengths(tmp_path: Path) -> None:
     assert (config["l2"], config["lexical_l2"]) == (0.5, 2.0)
 
 
-def test_evaluate_beam_overrides_the_models_beam_width(trained: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.fixture
+def evaluated(monkeypatch: pytest.MonkeyPatch) -> list[Grounder]:
+    """The models `bakebot evaluate` scores, as it scores them."""
     import sys
 
     ev = sys.modules["bakebot.language.evaluate"]  # the package exports a function of the same name
-    widths: list[int] = []
+    seen: list[Grounder] = []
     real = ev.evaluate
 
     def spy(model: Grounder, *args: object, **kwargs: object) -> object:
-        widths.append(model.beam_width)
+        seen.append(model)
         return real(model, *args, **kwargs)  # type: ignore[arg-type]
 
     monkeypatch.setattr(ev, "evaluate", spy)
+    return seen
+
+
+def test_evaluate_beam_overrides_the_models_beam_width(trained: Path, evaluated: list[Grounder]) -> None:
     assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--beam", "3")[0] == 0
     assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained))[0] == 0
+    widths = [m.beam_width for m in evaluated]
     assert widths == [3, Grounder.load(trained).beam_width]
     assert runner.invoke(app, ["evaluate", "--corpus", str(CORPUS), "--beam", "0"]).exit_code == 2
 
 
-def test_evaluate_margin_overrides_the_models_margin(trained: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    import sys
-
-    ev = sys.modules["bakebot.language.evaluate"]
-    margins: list[float] = []
-    real = ev.evaluate
-
-    def spy(model: Grounder, *args: object, **kwargs: object) -> object:
-        margins.append(model.margin)
-        return real(model, *args, **kwargs)  # type: ignore[arg-type]
-
-    monkeypatch.setattr(ev, "evaluate", spy)
+def test_evaluate_margin_overrides_the_models_margin(trained: Path, evaluated: list[Grounder]) -> None:
     assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--margin", "2.5")[0] == 0
+    margins = [m.margin for m in evaluated]
     assert margins == [2.5]
 
 

@@ -185,8 +185,8 @@ class SentenceFeatures:
 
     def _find_anchors(self, action: Action) -> tuple[int | None, int | None, int | None]:
         if action.kind is Kind.POUR:
-            m = self.mentions.get(str(action.arg))
-            if m is not None and m.kind != NONE:
+            m = self._mention(str(action.arg))
+            if m.kind != NONE:
                 return m.position, None, None
             return None, self.list_pos.get(str(action.arg)), None
         num = self._number(action)
@@ -275,14 +275,14 @@ class SentenceFeatures:
 
     @staticmethod
     def static_key(key: Key) -> Key:
+        """(kind, a pour's ingredient or None, whether the kind is new): what the static part depends on."""
         action, first = key[0], key[1]
-        return (action if action.kind is Kind.POUR else action.kind, first)
+        return (action.kind, str(action.arg) if action.kind is Kind.POUR else None, first)
 
     def static_features(self, skey: Key) -> tuple[str, ...]:
         cached = self._static_cache.get(skey)
         if cached is None:
-            what, first = skey
-            kind = what.kind if isinstance(what, Action) else what
+            kind, iid, first = skey
             k = kind.value
             out = [f"{k}|bias", f"{k}|first={first}"]
             if first:
@@ -292,8 +292,8 @@ class SentenceFeatures:
                 out += [f"{k}|leadcls={c}" for c in self.lead_classes]
                 if kind in (Kind.HUMAN, Kind.WAIT, Kind.SCRAPE):
                     out += [f"{k}|bi={b}" for b in self.bigrams]
-            if kind is Kind.POUR:
-                out += self._pour_static(str(what.arg))
+            if iid is not None:
+                out += self._pour_static(iid)
             cached = self._static_cache[skey] = tuple(out)
         return cached
 
@@ -411,8 +411,8 @@ class SentenceFeatures:
             return cached
         out: list[str] = []
         for iid in unused:
-            m = self.mentions.get(iid)
-            if m is None or m.kind == NONE:
+            m = self._mention(iid)
+            if m.kind == NONE:
                 continue
             out += [f"stop|left|m={m.kind}|sh={m.shadowed}|exc={m.after_except}", f"stop|left|m={m.kind}|pre={m.pre}"]
         if self.cues:

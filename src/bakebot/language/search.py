@@ -16,6 +16,7 @@ import math
 import operator
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass
+from typing import Any
 
 from bakebot.kitchen import Action, ActionSpace, Kind, KitchenState, actions
 from bakebot.kitchen.state import transition
@@ -45,6 +46,13 @@ class ScoreCache:
     def _sum(self, feats: tuple[str, ...]) -> float:
         return sum(map(self.weights.get, feats, itertools.repeat(0.0)))
 
+    def _part(self, table: dict[Hashable, float], key: Any, features: Callable[[Any], tuple[str, ...]]) -> float:
+        """The score of one part of a step or a stop, computed once per sentence."""
+        s = table.get(key)
+        if s is None:
+            s = table[key] = self._sum(features(key))
+        return s
+
     def step(self, state: KitchenState, action: Action, ctx: SeqContext) -> float:
         key = self.sf.step_key(state, action, ctx)
         s = self._steps.get(key)
@@ -52,10 +60,7 @@ class ScoreCache:
             if self.sf.paper:
                 s = self._sum(self.sf.step_features(key))
             else:
-                skey = self.sf.static_key(key)
-                static = self._static.get(skey)
-                if static is None:
-                    static = self._static[skey] = self._sum(self.sf.static_features(skey))
+                static = self._part(self._static, self.sf.static_key(key), self.sf.static_features)
                 s = static + self._sum(self.sf.context_features(key))
             self._steps[key] = s
         return s
@@ -67,14 +72,8 @@ class ScoreCache:
             if key is None:
                 s = 0.0
             else:
-                unused, fkey = key[0], key[1:]
-                left = self._left.get(unused)
-                if left is None:
-                    left = self._left[unused] = self._sum(self.sf.stop_left_features(unused))
-                fixed = self._fixed.get(fkey)
-                if fixed is None:
-                    fixed = self._fixed[fkey] = self._sum(self.sf.stop_fixed_features(fkey))
-                s = left + fixed
+                s = (self._part(self._left, key[0], self.sf.stop_left_features)
+                     + self._part(self._fixed, key[1:], self.sf.stop_fixed_features))
             self._stops[key] = s
         return s
 
