@@ -220,14 +220,20 @@ def test_reorderings_that_tie_go_to_the_kitchen_order() -> None:
 @pytest.mark.parametrize("index", range(len(SENTENCES)))
 @pytest.mark.parametrize("feature_set", ["paper", "full"])
 def test_cached_scores_are_the_weights_of_the_features(model: Grounder, index: int, feature_set: str) -> None:
-    """The cache scores a step's static and context parts apart; the sum is its features' weight."""
+    """The cache scores a step's parts apart; the sum is its features' weight.
+
+    The order part's scores are shared with another sentence's cache, as in a recipe's search.
+    """
     sf = SentenceFeatures(SENTENCES[index], recipe_words(INGREDIENTS), feature_set)
+    other = SentenceFeatures(SENTENCES[index - 1], recipe_words(INGREDIENTS), feature_set)
     w = model.weights_
-    cache = ScoreCache(sf, w)
+    shared: dict[object, float] = {}
+    cache, other_cache = ScoreCache(sf, w, shared), ScoreCache(other, w, shared)
     state, ctx, checked = gold_prefix_state(index), SeqContext(), 0
     for _ in range(4):  # a few steps deep, every offered action at each
         offered = list(actions(state, EXTENDED, sf.temperature_values(), sf.minute_values()))
         for a in offered:
+            other_cache.step(state, a, ctx)  # fills the shared part first
             expected = sum(w.get(f, 0.0) for f in sf.step_features(sf.step_key(state, a, ctx)))
             assert cache.step(state, a, ctx) == pytest.approx(expected, abs=1e-9), str(a)
             checked += 1

@@ -21,7 +21,7 @@ are cached per sentence and the search costs dictionary look-ups.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 from bakebot.kitchen import Action, Kind, KitchenState
 from bakebot.language.lexicon import CATEGORIES, CUES, LINE_WORDS, MIX_WORDS, OPENERS, STOPWORDS, WORD_CLASSES
@@ -35,9 +35,12 @@ FEATURE_SETS = ("paper", "full")
 Key = tuple[Any, ...]
 
 
-@dataclass(frozen=True, slots=True)
-class SeqContext:
-    """What the features need of the sequence so far within one sentence."""
+class SeqContext(NamedTuple):
+    """What the features need of the sequence so far within one sentence.
+
+    A named tuple rather than a frozen dataclass: one is built for every step the search
+    keeps, and a tuple is built in C.
+    """
 
     prev: str = "^"
     seen: frozenset[Kind | Action] = frozenset()  # kinds, and actions, already in the sequence
@@ -53,18 +56,19 @@ class SeqContext:
 
     def after(self, action: Action, anchor: int | None, list_index: int | None, number: int | None) -> SeqContext:
         kind = action.kind
+        pour, mix = kind is Kind.POUR, kind is Kind.MIX
         return SeqContext(
-            prev=kind.value,
-            seen=self.seen | {kind, action},
-            pours_since_mix=0 if kind is Kind.MIX else self.pours_since_mix + (kind is Kind.POUR),
-            n_mix=self.n_mix + (kind is Kind.MIX),
-            anchor=self.anchor if anchor is None else anchor,
-            list_index=self.list_index if list_index is None else list_index,
-            numbers_used=self.numbers_used | ({number} if number is not None else set()),
-            length=self.length + 1,
-            anchors_used=self.anchors_used | ({anchor} if anchor is not None and kind is Kind.POUR else set()),
-            n_wait=self.n_wait + (kind is Kind.WAIT),
-            n_human=self.n_human + (kind is Kind.HUMAN),
+            _NAME[kind],
+            self.seen | {kind, action},
+            0 if mix else self.pours_since_mix + pour,
+            self.n_mix + mix,
+            self.anchor if anchor is None else anchor,
+            self.list_index if list_index is None else list_index,
+            self.numbers_used if number is None else self.numbers_used | {number},
+            self.length + 1,
+            self.anchors_used | {anchor} if pour and anchor is not None else self.anchors_used,
+            self.n_wait + (kind is Kind.WAIT),
+            self.n_human + (kind is Kind.HUMAN),
         )
 
 
@@ -170,11 +174,11 @@ class SentenceFeatures:
 
     # -- the anchor of an action: where in the text it comes from ----------------------
 
-    def _number(self, action: Action) -> NumberMention | None:
-        if action.arg is None or action.kind not in (Kind.PREHEAT, Kind.BAKE, Kind.WAIT):
+    def _number(self, kind: Kind, arg: Any) -> NumberMention | None:
+        if arg is None or kind not in (Kind.PREHEAT, Kind.BAKE, Kind.WAIT):
             return None
-        pool = self.temps if action.kind is Kind.PREHEAT else self.times
-        return next((m for m in pool if m.value == action.arg), None)
+        pool = self.temps if kind is Kind.PREHEAT else self.times
+        return next((m for m in pool if m.value == arg), None)
 
     def anchors(self, action: Action) -> tuple[int | None, int | None, int | None]:
         """(text anchor, list index of an unmentioned pour, number position)."""
@@ -189,12 +193,20 @@ class SentenceFeatures:
             if m.kind != NONE:
                 return m.position, None, None
             return None, self.list_pos.get(str(action.arg)), None
-        num = self._number(action)
+        num = self._number(action.kind, action.arg)
         if num is not None:
             return num.word_index, None, num.word_index
         return None, None, None
 
     # -- steps ----------------------------------------------------------------------------
+
+    # A ``paper`` step's key is (action, whether its kind is new, whether the action is new).
+    # A ``full`` step's key is three part keys, each with features of its own, so the
+    # search scores each part once per sentence and a step is three look-ups:
+    #   static: (kind, a pour's ingredient or None, whether the kind is new): the sentence's
+    #           words, and how it names the ingredient; the long part;
+    #   order:  (kind, previous action, length, text order);
+    #   detail: the kind and what its features read of the kitchen state and the sequence.
 
     def step_key(self, state: KitchenState, action: Action, ctx: SeqContext) -> Key:
         kind = action.kind
@@ -207,10 +219,12 @@ class SentenceFeatures:
             order = "inc" if anchor >= ctx.anchor else "dec"
         elif list_index is not None and ctx.list_index >= 0:
             order = "linc" if list_index > ctx.list_index else "ldec"
-        extra: tuple[Any, ...] = ()
+        prev = ctx.prev
+        order_key = (kind, prev, ctx.length if ctx.length < 3 else 3, order)
         if kind is Kind.POUR:
+            iid: str = action.arg  # type: ignore[assignment]  # a pour's argument is its ingredient id
             unused = state.unused
-            twins = self.twins.get(str(action.arg), ())
+            twins = self.twins.get(iid, ())
             skipped = 0
             if anchor is not None:
                 low = ctx.anchor
@@ -224,26 +238,34 @@ class SentenceFeatures:
                 for u in unused:  # listed between the last unnamed pour and this one, not poured
                     if low < pos.get(u, -1) < list_index:
                         lskip += 1
-            extra = (
+            detail: Key = (
+                kind,
+                self._mention(iid).kind,
+                prev,
+                order,
                 bool(twins) and any(t not in unused for t in twins),
-                min(skipped, 2),
+                skipped if skipped < 2 else 2,
                 anchor is not None and anchor in ctx.anchors_used,
-                min(lskip, 2),
+                lskip if lskip < 2 else 2,
             )
-        elif kind is Kind.WAIT:
-            extra = (min(ctx.n_wait, 2),)
-        elif kind is Kind.HUMAN:
-            extra = (min(ctx.n_human, 2), self._named_used(state))
-        elif kind is Kind.PREHEAT:
-            extra = (state.preheated, state.preheated and state.oven_temp == action.arg)
-        elif kind is Kind.BAKE:
-            extra = (state.preheated, bool(state.bowl), state.baked)
-        elif kind in (Kind.MIX, Kind.SCRAPE):
-            extra = (state.mixed, bool(state.pan), min(ctx.pours_since_mix, 3), min(ctx.n_mix, 2))
-        elif kind is Kind.GREASE:
-            extra = (state.greased,)
+            return ((kind, iid, first), order_key, detail)
         used = number in ctx.numbers_used if number is not None else None
-        return (action, first, ctx.prev, order, used, min(ctx.length, 3), extra)
+        if kind is Kind.WAIT:
+            detail = (kind, action.arg, used, ctx.n_wait if ctx.n_wait < 2 else 2)
+        elif kind is Kind.HUMAN:
+            detail = (kind, prev, ctx.n_human if ctx.n_human < 2 else 2, self._named_used(state))
+        elif kind is Kind.PREHEAT:
+            detail = (kind, action.arg, used, state.preheated, state.preheated and state.oven_temp == action.arg)
+        elif kind is Kind.BAKE:
+            detail = (kind, action.arg, used, state.preheated, bool(state.bowl), state.baked)
+        elif kind is Kind.MIX or kind is Kind.SCRAPE:
+            since, nmix = ctx.pours_since_mix, ctx.n_mix
+            detail = (kind, state.mixed, bool(state.pan), since if since < 3 else 3, nmix if nmix < 2 else 2)
+        elif kind is Kind.GREASE:
+            detail = (kind, state.greased)
+        else:
+            detail = (kind,)  # the 2012 corpus's no-ops: nothing of the state
+        return ((kind, None, first), order_key, detail)
 
     def _named_used(self, state: KitchenState) -> int:
         """How many of the ingredients the sentence names are already poured (0, 1, 2 or more)."""
@@ -255,7 +277,8 @@ class SentenceFeatures:
             if self.paper:
                 cached = self._paper_step(key)
             else:
-                cached = self.static_features(self.static_key(key)) + self.context_features(key)
+                static, order, detail = key
+                cached = self.static_features(static) + self.order_features(order) + self.detail_features(detail)
             self._cache[key] = cached
         return cached
 
@@ -268,18 +291,8 @@ class SentenceFeatures:
             out += [f"{action}|w={w}" for w in self.bow]
         return tuple(out)
 
-    # A ``full`` step's features are a static part, which depends only on the action (its
-    # kind, and a pour's ingredient) and on whether its kind is new in the sequence (the
-    # sentence's words), and a context part (previous action, text order, kitchen state).
-    # The static part is the long one, so it is built and scored once per sentence.
-
-    @staticmethod
-    def static_key(key: Key) -> Key:
-        """(kind, a pour's ingredient or None, whether the kind is new): what the static part depends on."""
-        action, first = key[0], key[1]
-        return (action.kind, str(action.arg) if action.kind is Kind.POUR else None, first)
-
     def static_features(self, skey: Key) -> tuple[str, ...]:
+        """A ``full`` step's features of the sentence's words (and of how it names a pour's ingredient)."""
         cached = self._static_cache.get(skey)
         if cached is None:
             kind, iid, first = skey
@@ -297,39 +310,52 @@ class SentenceFeatures:
             cached = self._static_cache[skey] = tuple(out)
         return cached
 
-    def context_features(self, key: Key) -> tuple[str, ...]:
-        """The features of a ``full`` step besides its :meth:`static_features`."""
-        action, first, prev, order, used, length, extra = key
-        k = action.kind.value
-        out = [f"{k}|prev={prev}", f"{k}|len={length}"]
-        if order != "na":
-            out.append(f"{k}|ord={order}")
-            out.append(f"{k}|ord={order}|prev={prev}")
-        if action.kind is Kind.POUR:
-            twin, skipped, samepos, lskip = extra
-            mk = self._mention(str(action.arg)).kind
+    @staticmethod
+    def order_features(okey: Key) -> tuple[str, ...]:
+        """A ``full`` step's features of the previous action, the length so far and the text order."""
+        kind, prev, length, order = okey
+        k = kind.value
+        if order == "na":
+            return (f"{k}|prev={prev}", f"{k}|len={length}")
+        return (f"{k}|prev={prev}", f"{k}|len={length}", f"{k}|ord={order}", f"{k}|ord={order}|prev={prev}")
+
+    def detail_features(self, dkey: Key) -> tuple[str, ...]:
+        """A ``full`` step's features of the kitchen state and the sequence, by kind."""
+        kind = dkey[0]
+        out: list[str] = []
+        if kind is Kind.POUR:
+            _, mk, prev, order, twin, skipped, samepos, lskip = dkey
             out += [f"pour|m={mk}|prev={prev}", f"pour|m={mk}|ord={order}", f"pour|m={mk}|twin={twin}"]
             out += [f"pour|skip={skipped}", f"pour|skip={skipped}|ord={order}", f"pour|samepos={samepos}"]
             if lskip >= 0:
                 out += [f"pour|lskip={lskip}", *(f"pour|lskip={lskip}|cue={c}" for c in self.cues)]
-        elif action.kind is Kind.WAIT:
-            out.append(f"wait|nth={extra[0]}|nw={_bucket(self.n_waitwords, 3)}|num={action.arg is not None}")
-            out += self._numbered(action, used, ())
-        elif action.kind is Kind.HUMAN:
-            out.append(f"human|nth={extra[0]}")
+        elif kind is Kind.WAIT:
+            _, arg, used, nth = dkey
+            out.append(f"wait|nth={nth}|nw={_bucket(self.n_waitwords, 3)}|num={arg is not None}")
+            out += self._numbered(kind, arg, used)
+        elif kind is Kind.HUMAN:
+            _, prev, nth, named_used = dkey
+            out.append(f"human|nth={nth}")
             if self.named:
-                out.append(f"human|used={extra[1]}")
-                out += [f"human|used={extra[1]}|lcls={c}" for c in self.lead_classes]
+                out.append(f"human|used={named_used}")
+                out += [f"human|used={named_used}|lcls={c}" for c in self.lead_classes]
             out += [f"human|prev={prev}|cls={c}" for c in self.classes]
-        elif action.kind in (Kind.PREHEAT, Kind.BAKE, Kind.WAIT):
-            out += self._numbered(action, used, extra)
-        elif action.kind in (Kind.MIX, Kind.SCRAPE):
-            mixed, pan, since, nmix = extra
+        elif kind is Kind.PREHEAT:
+            _, arg, used, preheated, same = dkey
+            out += self._numbered(kind, arg, used)
+            out += [f"preheat|heated={preheated}", f"preheat|same={same}"]
+        elif kind is Kind.BAKE:
+            _, arg, used, preheated, bowl, baked = dkey
+            out += self._numbered(kind, arg, used)
+            out += [f"bake|heated={preheated}", f"bake|bowl={bowl}", f"bake|baked={baked}"]
+        elif kind is Kind.MIX or kind is Kind.SCRAPE:
+            _, mixed, pan, since, nmix = dkey
+            k = kind.value
             mw = _bucket(self.n_mixwords, 3)
             out += [f"{k}|mixed={mixed}", f"{k}|pan={pan}", f"{k}|since={since}", f"{k}|nmix={nmix}|mw={mw}",
                     f"{k}|since={since}|mw={mw}"]
-        elif action.kind is Kind.GREASE:
-            out.append(f"grease|greased={extra[0]}")
+        elif kind is Kind.GREASE:
+            out.append(f"grease|greased={dkey[1]}")
         return tuple(out)
 
     def _mention(self, iid: str) -> Mention:
@@ -360,25 +386,18 @@ class SentenceFeatures:
             out.append(f"pour|head={w.head}|m={mk}")
         return out
 
-    def _numbered(self, action: Action, used: bool | None, extra: tuple[Any, ...]) -> list[str]:
-        k = action.kind.value
-        num = self._number(action)
-        pool = self.temps if action.kind is Kind.PREHEAT else self.times
-        out: list[str] = []
+    def _numbered(self, kind: Kind, arg: Any, used: bool | None) -> list[str]:
+        k = kind.value
+        num = self._number(kind, arg)
+        pool = self.temps if kind is Kind.PREHEAT else self.times
         if num is None:
-            out.append(f"{k}|nonum|has={_bucket(len(pool), 2)}")
-        else:
-            out.append(f"{k}|unit={num.unit}")
-            out.append(f"{k}|nth={pool.index(num)}|of={_bucket(len(pool), 3)}")
-            out.append(f"{k}|used={used}")
-            out += [f"{k}|nctx={c}" for c in self._num_ctx.get(num.word_index, ())]
-        if action.kind is Kind.PREHEAT:
-            preheated, same = extra
-            out += [f"preheat|heated={preheated}", f"preheat|same={same}"]
-        elif action.kind is Kind.BAKE:
-            preheated, bowl, baked = extra
-            out += [f"bake|heated={preheated}", f"bake|bowl={bowl}", f"bake|baked={baked}"]
-        return out
+            return [f"{k}|nonum|has={_bucket(len(pool), 2)}"]
+        return [
+            f"{k}|unit={num.unit}",
+            f"{k}|nth={pool.index(num)}|of={_bucket(len(pool), 3)}",
+            f"{k}|used={used}",
+            *(f"{k}|nctx={c}" for c in self._num_ctx.get(num.word_index, ())),
+        ]
 
     # -- stopping -------------------------------------------------------------------------
 
@@ -455,6 +474,8 @@ class SentenceFeatures:
         return result
 
 
+#: each kind's name (``Kind.value`` is a Python-level property; this is a dictionary look-up)
+_NAME = {k: k.value for k in Kind}
 _NO_MENTION = Mention(NONE, None, "", False, False)
 _CUE_WORDS = frozenset(w for need, _ in CUES.values() for w in need)
 

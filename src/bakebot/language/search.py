@@ -32,13 +32,21 @@ class Candidate:
 
 
 class ScoreCache:
-    """Scores of step and stop features for one sentence under fixed weights."""
+    """Scores of step and stop features for one sentence under fixed weights.
 
-    def __init__(self, sf: SentenceFeatures, weights: dict[str, float]) -> None:
+    ``order_scores`` may be shared by the caches of one recipe's sentences under the same
+    weights: the order part of a step does not depend on the sentence.
+    """
+
+    def __init__(
+        self, sf: SentenceFeatures, weights: dict[str, float], order_scores: dict[Hashable, float] | None = None
+    ) -> None:
         self.sf = sf
         self.weights = weights
         self._steps: dict[Hashable, float] = {}
         self._static: dict[Hashable, float] = {}
+        self._order: dict[Hashable, float] = {} if order_scores is None else order_scores
+        self._detail: dict[Hashable, float] = {}
         self._stops: dict[Hashable, float] = {}
         self._left: dict[Hashable, float] = {}
         self._fixed: dict[Hashable, float] = {}
@@ -55,15 +63,19 @@ class ScoreCache:
 
     def step(self, state: KitchenState, action: Action, ctx: SeqContext) -> float:
         key = self.sf.step_key(state, action, ctx)
-        s = self._steps.get(key)
+        if self.sf.paper:
+            return self._part(self._steps, key, self.sf.step_features)
+        static, order, detail = key
+        s = self._static.get(static)
         if s is None:
-            if self.sf.paper:
-                s = self._sum(self.sf.step_features(key))
-            else:
-                static = self._part(self._static, self.sf.static_key(key), self.sf.static_features)
-                s = static + self._sum(self.sf.context_features(key))
-            self._steps[key] = s
-        return s
+            s = self._static[static] = self._sum(self.sf.static_features(static))
+        o = self._order.get(order)
+        if o is None:
+            o = self._order[order] = self._sum(self.sf.order_features(order))
+        d = self._detail.get(detail)
+        if d is None:
+            d = self._detail[detail] = self._sum(self.sf.detail_features(detail))
+        return s + o + d
 
     def stop(self, state: KitchenState, ctx: SeqContext) -> float:
         key = self.sf.stop_key(state, ctx)
@@ -100,22 +112,26 @@ def search_sentence(
     pourable = sf.pourable
     Item = tuple[float, tuple[Action, ...], KitchenState, SeqContext]
     frontier: list[Item] = [(0.0, (), start, SeqContext())]
-    done: dict[tuple[Action, ...], Candidate] = {}
+    # Every frontier sequence is new (distinct parents, distinct actions, one length per
+    # depth), so each one stops once, with no check for repeats.
+    done: list[Candidate] = []
     best_done = -math.inf
+    step, stop = cache.step, cache.stop
     for d in range(depth + 1):
         scored: list[tuple[float, float, int, Action]] = []
+        append = scored.append
         if frontier[0][0] < best_done - margin:
             break  # no partial sequence is within reach of the best finished one
         for n, (score, acts, state, ctx) in enumerate(frontier):
-            if acts not in done:
-                total = score + cache.stop(state, ctx)
-                done[acts] = Candidate(acts, total, state)
-                best_done = max(best_done, total)
+            total = score + stop(state, ctx)
+            done.append(Candidate(acts, total, state))
+            if total > best_done:
+                best_done = total
             if d == depth:
                 continue
             for a in actions(state, space, temps, mins, pourable):
-                s = score + cache.step(state, a, ctx)
-                scored.append((round(s, 9), s, n, a))
+                s = score + step(state, a, ctx)
+                append((round(s, 9), s, n, a))
         if not scored:
             break
         # stable: ties (to rounding) keep the order of generation, pours in list order first
@@ -130,8 +146,7 @@ def search_sentence(
     # shorter sequence: a repeated action that adds no feature is not preferred by noise;
     # then to the kitchen's order (features of presence only, as the paper's, score every
     # reordering alike: "bake(60) scrape()" ties with "scrape() bake(60)").
-    rank = _canonical_rank(start)
-    cands = sorted(done.values(), key=lambda c: (-round(c.score, 9), len(c.actions), tuple(map(rank, c.actions))))
+    cands = _best_first(done, _canonical_rank(start))
     top = cands[0].score
     weights = [math.exp(c.score - top) for c in cands]
     z = sum(weights)
@@ -139,6 +154,23 @@ def search_sentence(
 
 
 _ROUNDED = operator.itemgetter(0)
+
+
+def _best_first(cands: list[Candidate], rank: Callable[[Action], tuple[int, int]]) -> list[Candidate]:
+    """Sorted by score (to rounding), then length, then the kitchen's order of the actions.
+
+    The kitchen's order is only needed within ties, so it is computed only for them.
+    """
+    keys = [(-round(c.score, 9), len(c.actions)) for c in cands]
+    order = sorted(range(len(cands)), key=keys.__getitem__)
+    out = [cands[i] for i in order]
+    start = 0
+    for end in range(1, len(order) + 1):
+        if end == len(order) or keys[order[end]] != keys[order[start]]:
+            if end - start > 1:
+                out[start:end] = sorted(out[start:end], key=lambda c: tuple(map(rank, c.actions)))
+            start = end
+    return out
 
 #: the kitchen's own order of action kinds, which breaks exact ties between reorderings
 _KIND_ORDER = {k: n for n, k in enumerate((Kind.GREASE, Kind.POUR, Kind.MIX, Kind.SCRAPE, Kind.PREHEAT, Kind.BAKE,
@@ -176,7 +208,8 @@ def search_recipe(
     margin: float = math.inf,
 ) -> RecipePath:
     """The best joint sequence over a recipe's sentences."""
-    caches = [ScoreCache(sf, weights) for sf in sentences]
+    order_scores: dict[Hashable, float] = {}
+    caches = [ScoreCache(sf, weights, order_scores) for sf in sentences]
     paths = [RecipePath((), (), 0.0, start)]
     memo: dict[tuple[int, KitchenState], list[Candidate]] = {}
     for i, sf in enumerate(sentences):
