@@ -58,3 +58,32 @@ def test_clause_leads_become_features_of_the_first_step_of_a_kind() -> None:
     assert "human|lead=slice" in feats
     assert "human|lead=enjoy" in feats
     assert "human|leadcls=uncovered" in feats
+
+
+def paper(text: str) -> SentenceFeatures:
+    return SentenceFeatures(text, recipe_words(INGREDIENTS), "paper")
+
+
+def test_paper_features_count_the_words_that_name_an_argument() -> None:
+    s = paper("Add the flour, then more flour.")
+    feats = step(s, start(), pour("flour"))
+    assert feats.count("arg=word") == 2
+    assert "pour(flour)|arg=word" in feats
+    assert "pour(flour)|w=flour" in feats and "pour|w=add" in feats
+    assert "arg=word" not in step(s, start(), pour("sugar"))
+    heat = paper("Preheat the oven to 350 degrees.")
+    assert "preheat(350)|arg=word" in step(heat, start(), Action(Kind.PREHEAT, 350))
+    assert "arg=word" not in step(heat, start(), Action(Kind.PREHEAT, 375))
+
+
+def test_paper_stop_features_cross_the_last_action_with_the_words() -> None:
+    s = paper("Add the flour and stir.")
+    a = pour("flour")
+    ctx = SeqContext().after(a, *s.anchors(a))
+    feats = s.stop_features(run(start(), [a]), ctx)
+    assert "last=pour|w=stir" in feats and "last=pour|w=flour" in feats
+    # the words that name no argument of the sequence
+    assert "noarg|w=stir" in feats and "noarg|w=add" in feats
+    assert "noarg|w=flour" not in feats
+    assert "last=^|w=stir" in s.stop_features(start(), SeqContext())
+    assert "noarg|w=flour" in s.stop_features(start(), SeqContext())

@@ -9,9 +9,9 @@ import pytest
 
 from bakebot.corpus import CorpusRecipe, load_corpus
 from bakebot.errors import BakebotError, ModelError
-from bakebot.kitchen import PAPER_2012, Kind, bake, human, mix, pour, preheat, run, scrape
+from bakebot.kitchen import EXTENDED, PAPER_2012, Kind, KitchenState, bake, human, mix, pour, preheat, run, scrape
 from bakebot.language import Grounder, code_hash, data_hash
-from bakebot.language.evaluate import differences
+from bakebot.language.evaluate import differences, end_state, evaluate
 from bakebot.language.model import lenient_states
 from bakebot.language.protocol import folds
 
@@ -342,3 +342,26 @@ def test_differences_name_what_a_wrong_sentence_got_wrong() -> None:
     assert differences([pour("a")], [pour("b")]) == ["pour: ingredients"]
     assert differences([preheat(350), bake(20)], [preheat(350), bake(25)]) == ["numbers"]
     assert differences([pour("a"), pour("b")], [pour("b"), pour("a")]) == ["order"]
+
+
+def test_end_state_compares_what_the_papers_evaluator_compared() -> None:
+    s0 = KitchenState.initial(["a", "b", "c"])
+    one = run(s0, [pour("a"), pour("b"), mix()], EXTENDED)
+    # the order of the pours and a missed mix are forgiven
+    assert end_state(one) == end_state(run(s0, [pour("b"), pour("a")], EXTENDED))
+    # what is in the bowl, the pan and the oven is not
+    assert end_state(one) != end_state(run(s0, [pour("a")], EXTENDED))
+    assert end_state(run(s0, [pour("a"), scrape()], EXTENDED)) != end_state(run(s0, [pour("a")], EXTENDED))
+    # any preheated oven is an oven on, whatever its temperature
+    assert end_state(run(s0, [preheat(350)], EXTENDED)) == end_state(run(s0, [preheat()], EXTENDED))
+    assert end_state(run(s0, [preheat(350)], EXTENDED)) != end_state(s0)
+
+
+def test_evaluate_counts_sentences_and_recipes_right_by_end_state(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:
+    sc = evaluate(fitted, recipes[:6], splitter=None)
+    d = sc.as_dict(wrong=False)
+    # an exact sentence or recipe leaves the gold state, so end state counts at least as many
+    assert sc.sentence_correct <= sc.sentence_correct_end_state <= sc.sentences
+    assert sc.recipe_correct_gold_sentences <= sc.recipe_correct_end_state <= sc.recipes
+    assert d["sentence_accuracy_end_state"] == round(sc.sentence_correct_end_state / sc.sentences, 4)
+    assert d["recipe_accuracy_end_state"] == round(sc.recipe_correct_end_state / sc.recipes, 4)

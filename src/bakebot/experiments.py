@@ -31,6 +31,7 @@ from bakebot.corpus.stats import UNSUPPORTED_2012
 from bakebot.errors import BakebotError
 from bakebot.files import write_text_atomic
 from bakebot.kitchen import Kind
+from bakebot.language.protocol import CURVE_METRICS as PAPER_CURVES
 
 CURVE_SIZES = (1, 5, 10, 15, 20, 25, 30, 35, 40, 45)
 QUICK_CURVE_SIZES = (1, 10, 45)
@@ -45,7 +46,12 @@ COVERAGE_CORPORA = ("bakebot-2012", "bakebot/train", "bakebot/dev")
 #: paper 5.3: 76% of the corpus sentences supported (README: 321 of 422; 84 noop, 17 grease)
 PAPER_COVERAGE = 0.76
 PAPER_FIGURES_NOTE = (
-    "The paper reports one test split of 15 recipes (92 sentences): 49% of the sentences and 4/15 recipes exact."
+    "The paper reports one test split of 15 recipes (92 sentences): 49% of the sentences and 4/15 recipes right. "
+    "Its public evaluator (`kitchen/evaluatorGui.py` in the authors' `h2r/slu_core` repository) counts a sentence "
+    "or a recipe right when it leaves the kitchen in the gold end state: the ingredients on the table, in the "
+    "bowl and in the pan as multisets, the pan baked or not, the oven on at any temperature. It does not compare "
+    "the order of the pours, the mixing or the numbers. So the paper's figures sit beside the *end state* "
+    "columns; the *exact* columns are the corpus README's stricter scoring, the whole sequence in order."
 )
 
 Progress = Callable[[str], None]
@@ -285,8 +291,8 @@ def run_experiments(
 
 SENTENCE_PNG = "learning_curve_sentences.png"
 RECIPE_PNG = "learning_curve_recipes.png"
-#: the curves plot the scores without numbers: that is what the paper's figures measure
-CURVE_METRICS = {SENTENCE_PNG: "sentence_accuracy_no_numbers", RECIPE_PNG: "recipe_accuracy_no_numbers"}
+#: the curves plot the end-state scores: that is what the paper's figures measure
+CURVE_METRICS = {SENTENCE_PNG: PAPER_CURVES["sentence"], RECIPE_PNG: PAPER_CURVES["recipe"]}
 _TITLES = {
     SENTENCE_PNG: "Instruction-level inference (paper Fig. 6)",
     RECIPE_PNG: "End-to-end inference (paper Fig. 7)",
@@ -350,17 +356,22 @@ def render_markdown(res: dict[str, Any]) -> str:
         "exact. As the corpus README says, `noop`, `grease`, `frost`, `melt` and `line` are dropped from the gold, "
         "and each score is given with and without the numeric arguments of `preheat` and `bake`.")
     add("")
-    add("| features | sentence | sentence, no numbers | recipe | recipe, no numbers |")
-    add("|---|---|---|---|---|")
+    cols = (
+        ("sentence_accuracy", "sentence, exact"),
+        ("sentence_accuracy_no_numbers", "sentence, exact, no numbers"),
+        ("sentence_accuracy_end_state", "sentence, end state"),
+        ("recipe_accuracy", "recipe, exact"),
+        ("recipe_accuracy_no_numbers", "recipe, exact, no numbers"),
+        ("recipe_accuracy_end_state", "recipe, end state"),
+    )
+    add("| features | " + " | ".join(label for _, label in cols) + " |")
+    add("|---|" + "---|" * len(cols))
     for fs, f in proto.items():
-        add(f"| {fs} | {_ms(f['sentence_accuracy'])} | {_ms(f['sentence_accuracy_no_numbers'])} | "
-            f"{_ms(f['recipe_accuracy'])} | {_ms(f['recipe_accuracy_no_numbers'])} |")
-    add(f"| the paper | | {_pct(paper['sentence_accuracy_no_numbers'])} | | "
-        f"{_pct(paper['recipe_accuracy_no_numbers'])} (4/15) |")
+        add(f"| {fs} | " + " | ".join(_ms(f[m]) for m, _ in cols) + " |")
+    add("| the paper | " + " | ".join(
+        (_pct(paper[m]) + (" (4/15)" if m.startswith("recipe") else "")) if m in paper else "" for m, _ in cols) + " |")
     add("")
-    add(f"{PAPER_FIGURES_NOTE} The paper's figure is compared with our *no numbers* columns, the scoring that "
-        "ignores the numbers as the paper's did; the columns with numbers are the stricter score. "
-        + _accuracy_sentence(proto, paper))
+    add(f"{PAPER_FIGURES_NOTE} " + _accuracy_sentence(proto, paper))
     add("")
 
     # 2. learning curves
@@ -369,7 +380,8 @@ def render_markdown(res: dict[str, Any]) -> str:
     add("")
     add(f"Training sizes {', '.join(map(str, curve['sizes']))} recipes, the test set of each split fixed, the "
         f"training recipes taken in one random order and grown; mean ± std over {curve['splits']} split(s); "
-        "scores without numbers, the paper's 45-recipe figure dashed.")
+        "scored by end state as the paper's figures are (and, below the curves, exact without numbers), the "
+        "paper's 45-recipe figure dashed.")
     add("")
     add(f"![instruction-level learning curve]({SENTENCE_PNG}) ![end-to-end learning curve]({RECIPE_PNG})")
     add("")
@@ -379,7 +391,10 @@ def render_markdown(res: dict[str, Any]) -> str:
     for fs in FEATURE_SETS:
         if fs not in curve:
             continue
-        for metric, label in (("sentence_accuracy_no_numbers", "sentence"), ("recipe_accuracy_no_numbers", "recipe")):
+        for metric, label in (("sentence_accuracy_end_state", "sentence, end state"),
+                              ("recipe_accuracy_end_state", "recipe, end state"),
+                              ("sentence_accuracy_no_numbers", "sentence, exact"),
+                              ("recipe_accuracy_no_numbers", "recipe, exact")):
             add(f"| {fs}, {label} | " + " | ".join(_pct(curve[fs][str(n)][metric]["mean"]) for n in sizes) + " |")
     add("")
     add(_curve_sentence(curve))
@@ -480,21 +495,23 @@ def render_markdown(res: dict[str, Any]) -> str:
 
 
 def _accuracy_sentence(proto: dict[str, Any], paper: dict[str, Any]) -> str:
-    m = "sentence_accuracy_no_numbers"
-    best = max(proto, key=lambda fs: proto[fs][m]["mean"])
-    parts = [f"{fs} features {_pct(proto[fs][m]['mean'])}" for fs in proto]
-    return "Exact test sentences: " + ", ".join(parts) + (
-        f" (the paper: {_pct(paper[m])}); the best, {best} features, gets "
-        f"{_pct(proto[best]['recipe_accuracy_no_numbers']['mean'])} of the recipes exact "
-        f"(the paper: {_pct(paper['recipe_accuracy_no_numbers'])}). A recipe is exact only when all its "
-        "sentences are, so recipe accuracy is far below sentence accuracy and varies much more between splits."
+    state, exact = "sentence_accuracy_end_state", "sentence_accuracy_no_numbers"
+    parts = [f"{fs} features {_pct(proto[fs][state]['mean'])} ({_pct(proto[fs][exact]['mean'])} exact)"
+             for fs in proto]
+    recipes = [f"{fs} {_pct(proto[fs]['recipe_accuracy_end_state']['mean'])} "
+               f"({_pct(proto[fs]['recipe_accuracy_no_numbers']['mean'])} exact)" for fs in proto]
+    return (
+        "Test sentences right by end state: " + ", ".join(parts) + f" (the paper: {_pct(paper[state])}); recipes: "
+        + ", ".join(recipes) + f" (the paper: {_pct(paper['recipe_accuracy_end_state'])}). A recipe is exact only "
+        "when all its sentences are, so exact recipe accuracy is far below sentence accuracy and varies much more "
+        "between splits."
     )
 
 
 def _curve_sentence(curve: dict[str, Any]) -> str:
     sizes = curve["sizes"]
     lo, hi = str(sizes[0]), str(sizes[-1])
-    m = "sentence_accuracy_no_numbers"
+    m = PAPER_CURVES["sentence"]
     parts = [
         f"{fs} features go from {_pct(curve[fs][lo][m]['mean'])} with {lo} recipe(s) to "
         f"{_pct(curve[fs][hi][m]['mean'])} with {hi}"

@@ -170,6 +170,8 @@ def evaluate_cmd(
     typer.echo(f"recipe accuracy (end to end)           {d['recipe_accuracy']:.1%}")
     typer.echo(f"recipe accuracy (gold sentences)       {d['recipe_accuracy_gold_sentences']:.1%}")
     typer.echo(f"coverage (gold / predicted)            {d['coverage']:.1%} / {d['predicted_coverage']:.1%}")
+    typer.echo(f"by end state (sentences / recipes)     {d['sentence_accuracy_end_state']:.1%} / "
+               f"{d['recipe_accuracy_end_state']:.1%}  (the paper's scoring: the kitchen left as the gold leaves it)")
     if d["errors"]:
         typer.echo(f"wrong sentences ({d['sentences_wrong']}) by what they got wrong: "
                    + ", ".join(f"{k} {n}" for k, n in d["errors"].items()))
@@ -213,7 +215,14 @@ def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: boo
 
 
 def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_json: bool) -> None:
-    from bakebot.language.protocol import learning_curve, paper_protocol, plot_learning_curve
+    from bakebot.language.protocol import (
+        CURVE_METRICS,
+        METRICS,
+        PAPER_FIGURES,
+        learning_curve,
+        paper_protocol,
+        plot_learning_curve,
+    )
 
     res = load_corpus(dirs, check=False)
     recipes = res.recipes
@@ -231,9 +240,9 @@ def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_
         from bakebot.files import write_text_atomic
 
         write_text_atomic(out / "learning_curve.json", json.dumps(c, indent=2))
-        plot_learning_curve(c, "sentence_accuracy", out / "learning_curve_sentences.png",
+        plot_learning_curve(c, CURVE_METRICS["sentence"], out / "learning_curve_sentences.png",
                             "Instruction-level inference (paper Fig. 6)")
-        plot_learning_curve(c, "recipe_accuracy", out / "learning_curve_recipes.png",
+        plot_learning_curve(c, CURVE_METRICS["recipe"], out / "learning_curve_recipes.png",
                             "End-to-end inference (paper Fig. 7)")
         if as_json:
             typer.echo(json.dumps(c, indent=2))
@@ -244,13 +253,14 @@ def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_
     if as_json:
         typer.echo(json.dumps(result, indent=2))
         return
-    typer.echo(f"2012 corpus, {splits} random 45/15 splits, seed {seed}: mean (std)")
-    typer.echo(f"{'':8}{'sentence':>16}{'recipe':>16}{'sentence, no num':>20}{'recipe, no num':>18}")
+    typer.echo(f"2012 corpus, {splits} random 45/15 splits, seed {seed}: mean (std); exact sequences, and end "
+               "states as the paper's evaluator compared them")
+    heads = ("sentence", "recipe", "sentence, no num", "recipe, no num", "sentence, end state", "recipe, end state")
+    typer.echo(f"{'':8}" + "".join(f"{h:>20}" for h in heads))
     for fs, f in result.items():
-        cells = [f"{f[m]['mean']:.1%} ({f[m]['std']:.1%})" for m in (
-            "sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers")]
-        typer.echo(f"{fs:8}{cells[0]:>16}{cells[1]:>16}{cells[2]:>20}{cells[3]:>18}")
-    typer.echo(f"{'paper':8}{'':>16}{'':>16}{'49.0%':>20}{'26.7%':>18}")
+        typer.echo(f"{fs:8}" + "".join(f"{f[m]['mean']:.1%} ({f[m]['std']:.1%})".rjust(20) for m in METRICS))
+    paper = [f"{PAPER_FIGURES[m]:.1%}" if m in PAPER_FIGURES else "" for m in METRICS]
+    typer.echo(f"{'paper':8}" + "".join(f"{c:>20}" for c in paper))
 
 
 def bench_cmd(

@@ -6,7 +6,11 @@
 - recipe accuracy with gold sentence boundaries (the paper's end-to-end figure);
 - coverage: the share of sentences without ``human()`` (gold and predicted);
 - the wrong sentences, and what they got wrong (an action missed or added, the
-  ingredients poured, the numbers, the order): a wrong sentence may count under several.
+  ingredients poured, the numbers, the order): a wrong sentence may count under several;
+- sentence and recipe accuracy by end state: whether the predicted actions leave the
+  kitchen as the gold ones do, compared as the paper's own evaluator compared its states
+  (:func:`end_state`). This is what the paper's 49% and 27% count, so it is the figure to
+  set beside them; it forgives a wrong order, a missed ``mix()`` and wrong numbers.
 
 The 2012 corpus is scored as its README says: its skipped kinds are dropped from the
 gold, and every figure is also given without the numbers of preheat and bake.
@@ -20,14 +24,24 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from bakebot.corpus import CorpusRecipe
-from bakebot.kitchen import Action, Kind, format_actions
-from bakebot.language.model import Grounder, lenient_states
+from bakebot.kitchen import Action, Kind, KitchenState, format_actions
+from bakebot.language.model import Grounder
 
 Splitter = Callable[[str], list[str]]
 
 
 def _strip_numbers(acts: Sequence[Action]) -> tuple[Action, ...]:
     return tuple(a.without_number() for a in acts)
+
+
+def end_state(state: KitchenState) -> tuple[Any, ...]:
+    """What the paper's evaluator compared of a final state (its ``KitchenState.__eq__``, in
+    the authors' public code): the ingredients left on the table, in the bowl and in the
+    pan as multisets, whether the pan is baked, and whether the oven is on (at any
+    temperature). Mixing, greasing, waiting, asking the human and the order of the pours
+    are not compared."""
+    return tuple(sorted(state.unused)), tuple(sorted(state.bowl)), tuple(sorted(state.pan)), state.baked, \
+        state.preheated
 
 
 def differences(gold: Sequence[Action], predicted: Sequence[Action]) -> list[str]:
@@ -66,6 +80,8 @@ class Scores:
     recipe_correct: int = 0
     recipe_correct_gold_sentences: int = 0
     recipe_correct_no_numbers: int = 0
+    sentence_correct_end_state: int = 0
+    recipe_correct_end_state: int = 0
     gold_unsupported: int = 0
     predicted_unsupported: int = 0
     wrong: list[WrongSentence] = field(default_factory=list)
@@ -82,6 +98,8 @@ class Scores:
             "recipe_accuracy": round(self._share(self.recipe_correct, self.recipes), 4),
             "recipe_accuracy_gold_sentences": round(self._share(self.recipe_correct_gold_sentences, self.recipes), 4),
             "recipe_accuracy_no_numbers": round(self._share(self.recipe_correct_no_numbers, self.recipes), 4),
+            "sentence_accuracy_end_state": round(self._share(self.sentence_correct_end_state, self.sentences), 4),
+            "recipe_accuracy_end_state": round(self._share(self.recipe_correct_end_state, self.recipes), 4),
             "coverage": round(1 - self._share(self.gold_unsupported, self.sentences), 4),
             "predicted_coverage": round(1 - self._share(self.predicted_unsupported, self.sentences), 4),
             "sentences": self.sentences,
@@ -108,9 +126,11 @@ def evaluate(
         sc.recipes += 1
         ings = [(i.id, i.text) for i in r.ingredients]
         space = r.space
-        for i, (start, _ok) in enumerate(lenient_states(r)):
+        states = r.start_states(strict=False)
+        for i, (start, _ok) in enumerate(states[:-1]):
             gold = r.gold(i)
             best = model.predict_sentence(r.sentences[i].text, ings, start, space)[0]
+            sc.sentence_correct_end_state += end_state(best.state) == end_state(states[i + 1][0])
             sc.sentences += 1
             sc.gold_unsupported += any(a.kind is Kind.HUMAN for a in gold)
             sc.predicted_unsupported += any(a.kind is Kind.HUMAN for a in best.actions)
@@ -126,6 +146,7 @@ def evaluate(
         flat = tuple(a for acts in joint.steps for a in acts)
         sc.recipe_correct_gold_sentences += flat == gold_flat
         sc.recipe_correct_no_numbers += _strip_numbers(flat) == _strip_numbers(gold_flat)
+        sc.recipe_correct_end_state += end_state(joint.state) == end_state(states[-1][0])
         if end_to_end and splitter is not None:
             steps = r.instructions or tuple(s.text for s in r.sentences)
             sentences = [s for step in steps for s in splitter(step)]

@@ -119,6 +119,8 @@ class SentenceFeatures:
         tokens = tokenize(self.text)
         stems = [t.stem for t in tokens]
         self.bow = tuple(sorted({s for s in stems if not s[0].isdigit()}))
+        # the words as written, numbers too ("350"), for the paper's word-equals-argument features
+        self.arg_words = tuple(t.word for t in tokens if t.stem not in STOPWORDS)
         words = [s for s in stems if s.isalpha() and s not in STOPWORDS]
         self.bigrams = tuple(sorted({f"{a}_{b}" for a, b in zip(words, words[1:], strict=False)}))
         self.mentions = find_mentions(tokens, self.ingredients)
@@ -289,6 +291,11 @@ class SentenceFeatures:
             out += [f"{action.kind.value}|w={w}" for w in self.bow]
         if first_action and action.arg is not None:
             out += [f"{action}|w={w}" for w in self.bow]
+            # an argument the sentence names word for word ("flour", "350"): a count, and per argument
+            same = sum(w == str(action.arg) for w in self.arg_words)
+            if same:
+                out += ["arg=word"] * same
+                out.append(f"{action}|arg=word")
         return tuple(out)
 
     def static_features(self, skey: Key) -> tuple[str, ...]:
@@ -403,7 +410,9 @@ class SentenceFeatures:
 
     def stop_key(self, state: KitchenState, ctx: SeqContext) -> Key | None:
         if self.paper:
-            return None
+            # the last action, and which of the sentence's words name an argument of the sequence
+            args = {str(a.arg) for a in ctx.seen if isinstance(a, Action) and a.arg is not None}
+            return (ctx.prev, frozenset(w for w in self.arg_words if w in args))
         times_used = any(m.word_index in ctx.numbers_used for m in self.times)
         temps_used = any(m.word_index in ctx.numbers_used for m in self.temps)
         return (state.unused, ctx.prev, min(ctx.length, 6), times_used, temps_used, bool(state.bowl), state.mixed,
@@ -416,6 +425,12 @@ class SentenceFeatures:
         if key is None:
             return ()
         cached = self._stop_cache.get(key)
+        if cached is None and self.paper:
+            prev, named = key
+            cached = self._stop_cache[key] = (
+                *(f"last={prev}|w={w}" for w in self.bow),
+                *(f"noarg|w={w}" for w in sorted(set(self.arg_words) - named)),
+            )
         if cached is None:
             cached = self._stop_cache[key] = self.stop_fixed_features(key[1:]) + self.stop_left_features(key[0])
         return cached

@@ -25,8 +25,13 @@ from bakebot.files import atomic_path, write_text_atomic
 from bakebot.language.evaluate import evaluate
 from bakebot.language.model import Grounder, code_hash
 
-METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers")
-PAPER_FIGURES = {"sentence_accuracy_no_numbers": 0.49, "recipe_accuracy_no_numbers": 4 / 15}
+METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers",
+           "sentence_accuracy_end_state", "recipe_accuracy_end_state")
+#: the paper's figures (one test split of 15 recipes): its evaluator counted a sentence or a
+#: recipe right when it left the gold end state (:func:`bakebot.language.evaluate.end_state`)
+PAPER_FIGURES = {"sentence_accuracy_end_state": 0.49, "recipe_accuracy_end_state": 4 / 15}
+#: what the paper's Figures 6 (sentences) and 7 (recipes) plot
+CURVE_METRICS = {"sentence": "sentence_accuracy_end_state", "recipe": "recipe_accuracy_end_state"}
 
 
 @dataclass(frozen=True)

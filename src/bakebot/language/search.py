@@ -83,6 +83,8 @@ class ScoreCache:
         if s is None:
             if key is None:
                 s = 0.0
+            elif self.sf.paper:
+                s = self._sum(self.sf.stop_features_for(key))
             else:
                 s = (self._part(self._left, key[0], self.sf.stop_left_features)
                      + self._part(self._fixed, key[1:], self.sf.stop_fixed_features))
