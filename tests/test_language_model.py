@@ -357,7 +357,9 @@ def test_end_state_compares_what_the_papers_evaluator_compared() -> None:
     assert end_state(run(s0, [preheat(350)], EXTENDED)) != end_state(s0)
 
 
-def test_evaluate_counts_sentences_and_recipes_right_by_end_state(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:
+def test_evaluate_counts_sentences_and_recipes_right_by_end_state(
+    fitted: Grounder, recipes: list[CorpusRecipe]
+) -> None:
     sc = evaluate(fitted, recipes[:6], splitter=None)
     d = sc.as_dict(wrong=False)
     # an exact sentence or recipe leaves the gold state, so end state counts at least as many
@@ -365,3 +367,17 @@ def test_evaluate_counts_sentences_and_recipes_right_by_end_state(fitted: Ground
     assert sc.recipe_correct_gold_sentences <= sc.recipe_correct_end_state <= sc.recipes
     assert d["sentence_accuracy_end_state"] == round(sc.sentence_correct_end_state / sc.sentences, 4)
     assert d["recipe_accuracy_end_state"] == round(sc.recipe_correct_end_state / sc.recipes, 4)
+
+
+def test_bench_reports_parse_times_and_their_growth(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:
+    from bakebot.language.bench import bench
+
+    out = bench(recipes[:3], fitted, repeat=2)
+    per = out["parse_ms_per_recipe"]
+    assert per["recipes"] == 3
+    assert per["p10"] <= per["median"] <= per["p90"] and 0 < per["median"] <= per["max"]
+    base = max(len(r.sentences) for r in recipes[:3])
+    assert list(out["parse_ms_by_sentences"]) == [str(base * k) for k in (1, 2, 4, 8)]
+    assert list(out["parse_ms_by_ingredients"]) == ["5", "10", "20", "40"]
+    assert all(v["ms"] > 0 for v in out["parse_ms_by_ingredients"].values())
+    assert "training_seconds" not in out  # only when asked for, with the training folders

@@ -266,7 +266,7 @@ def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_
 def bench_cmd(
     corpus: Corpus = None,
     model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
-    repeat: Annotated[int, typer.Option(help="Times each recipe is parsed.")] = 3,
+    repeat: Annotated[int, typer.Option(help="Times each recipe is parsed; the best time counts.")] = 3,
     as_json: Annotated[bool, typer.Option("--json")] = False,
 ) -> None:
     """Parse time per recipe, training time, and how parse time grows with sentences and ingredients."""

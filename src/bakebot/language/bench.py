@@ -1,7 +1,9 @@
 """Timing of the language model: parse time per recipe, training time, and growth.
 
-Times are wall-clock medians over repeats, from ``time.perf_counter``; they are figures
-for this machine, printed by ``bakebot bench``, never asserted by tests.
+Each time is the best of ``repeat`` wall-clock runs (``time.perf_counter``), as ``timeit``
+advises: on a shared virtual machine the slower runs measure the neighbours, not the code.
+Per-recipe times are then summarised by their median and spread over the dev recipes.
+They are figures for this machine, printed by ``bakebot bench``, never asserted by tests.
 """
 
 from __future__ import annotations
@@ -63,7 +65,7 @@ def bench(
     for r in recipes:
         ings = [(i.id, i.text) for i in r.ingredients]
         sents = [s.text for s in r.sentences]
-        per_recipe.append(statistics.median(_time(lambda s=sents, i=ings: _parse(model, s, i), repeat)))
+        per_recipe.append(min(_time(lambda s=sents, i=ings: _parse(model, s, i), repeat)))
     q = statistics.quantiles(per_recipe, n=10) if len(per_recipe) >= 2 else per_recipe * 9
     out: dict[str, Any] = {
         "parse_ms_per_recipe": {
@@ -80,13 +82,13 @@ def bench(
     growth_s = {}
     for k in (1, 2, 4, 8):
         sents = [s.text for s in base.sentences] * k
-        ms = statistics.median(_time(lambda s=sents: _parse(model, s, ings), repeat))
+        ms = min(_time(lambda s=sents: _parse(model, s, ings), repeat))
         growth_s[str(len(sents))] = {"ms": round(ms, 1), "ms_per_sentence": round(ms / len(sents), 2)}
     out["parse_ms_by_sentences"] = growth_s
     growth_i = {}
     for n in (5, 10, 20, 40):
         sents, gi = synthetic(n)
-        ms = statistics.median(_time(lambda s=sents, g=gi: _parse(model, s, g), repeat))
+        ms = min(_time(lambda s=sents, g=gi: _parse(model, s, g), repeat))
         growth_i[str(n)] = {"ms": round(ms, 1)}
     out["parse_ms_by_ingredients"] = growth_i
     if train_dirs:

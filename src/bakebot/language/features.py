@@ -6,7 +6,10 @@ stopping, so beam search can rank partial sequences:
     score(a_1..a_K) = sum_t w . f(sentence, s_{t-1}, a_t, context_t) + w . g(sentence, s_K, context_K)
 
 ``paper`` features are the paper's: bag-of-words crossed with the presence of each action
-kind and of each action with its argument in the sequence. ``full`` adds what the paper's
+kind and of each action with its argument in the sequence, and, as the paper's public code
+(``kitchen_features.py``) also has them, a count of the words that name an argument as
+written ("flour", "350"), the last action crossed with the words, and the words that name
+no argument of the sequence. ``full`` adds what the paper's
 errors call for: how and where the sentence names each ingredient (in full, by its head
 noun, by another word of its line, shadowed by a longer name), group phrases ("the dry
 ingredients", "the remaining ingredients", "nuts", "the extracts") crossed with the
