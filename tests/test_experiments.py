@@ -110,6 +110,14 @@ def test_quick_run_on_the_real_corpus(corpus_root: Path, tmp_path: Path) -> None
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     data = json.loads((out / "results.json").read_text())
     assert set(data["paper_protocol"]) == {"paper", "full"}
+    # the paper's figures are end-state scores, and sit in those columns
+    for fs in ("paper", "full"):
+        assert {"sentence_accuracy_end_state", "recipe_accuracy_end_state"} <= set(data["paper_protocol"][fs])
+    assert data["paper"]["sentence_accuracy_end_state"] == 0.49
+    header = next(line for line in md.splitlines() if line.startswith("| features | sentence, exact"))
+    paper_row = next(line for line in md.splitlines() if line.startswith("| the paper | "))
+    assert header.split(" | ")[3] == "sentence, end state"
+    assert paper_row.split(" | ")[3] == "49.0%"
     assert data["coverage"]["bakebot-2012"]["paper_definition"]["sentences"] == data["corpora"]["bakebot-2012"][
         "sentences"]
     assert data["trials"]["recovery"]["paper"]["runs"] == 5
