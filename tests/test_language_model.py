@@ -381,3 +381,23 @@ def test_bench_reports_parse_times_and_their_growth(fitted: Grounder, recipes: l
     assert list(out["parse_ms_by_ingredients"]) == ["5", "10", "20", "40"]
     assert all(v["ms"] > 0 for v in out["parse_ms_by_ingredients"].values())
     assert "training_seconds" not in out  # only when asked for, with the training folders
+
+
+def test_the_paper_protocol_searches_the_paper_features_as_the_papers_code(monkeypatch: pytest.MonkeyPatch) -> None:
+    from types import SimpleNamespace
+
+    from bakebot.language import protocol
+
+    jobs: list[protocol.Job] = []
+
+    def run(todo: list[protocol.Job], *args: object) -> dict[str, dict[str, float]]:
+        jobs.extend(todo)
+        return {j.key(): {m: 0.5 for m in protocol.METRICS} for j in todo}
+
+    monkeypatch.setattr(protocol, "run_jobs", run)
+    recipes = [SimpleNamespace(id=f"r{n:02d}") for n in range(20)]
+    out = protocol.paper_protocol(recipes, n_splits=2)  # type: ignore[arg-type]
+    assert {dict(j.config)["beam_width"] for j in jobs if j.feature_set == "paper"} == {10}
+    assert all(j.config == () for j in jobs if j.feature_set == "full")
+    assert len(jobs) == 4
+    assert out["paper"]["recipe_accuracy_end_state"] == {"mean": 0.5, "std": 0.0}

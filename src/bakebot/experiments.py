@@ -354,7 +354,9 @@ def render_markdown(res: dict[str, Any]) -> str:
         f"({c['bakebot-2012']['recipes']} recipes, {c['bakebot-2012']['sentences']} sentences). Sentence accuracy "
         "scores each sentence from its gold start state; recipe accuracy asks the whole recipe's sequence to be "
         "exact. As the corpus README says, `noop`, `grease`, `frost`, `melt` and `line` are dropped from the gold, "
-        "and each score is given with and without the numeric arguments of `preheat` and `bake`.")
+        "and each score is given with and without the numeric arguments of `preheat` and `bake`. The `paper` "
+        "features are searched as the paper's code searched: a beam of 10 and depth 7 per sentence, a beam of 2 "
+        "over the recipe's sentences.")
     add("")
     cols = (
         ("sentence_accuracy", "sentence, exact"),

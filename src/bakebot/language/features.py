@@ -411,7 +411,7 @@ class SentenceFeatures:
 
     # -- stopping -------------------------------------------------------------------------
 
-    def stop_key(self, state: KitchenState, ctx: SeqContext) -> Key | None:
+    def stop_key(self, state: KitchenState, ctx: SeqContext) -> Key:
         if self.paper:
             # the last action, and which of the sentence's words name an argument of the sequence
             args = {str(a.arg) for a in ctx.seen if isinstance(a, Action) and a.arg is not None}
@@ -424,9 +424,7 @@ class SentenceFeatures:
     def stop_features(self, state: KitchenState, ctx: SeqContext) -> tuple[str, ...]:
         return self.stop_features_for(self.stop_key(state, ctx))
 
-    def stop_features_for(self, key: Key | None) -> tuple[str, ...]:
-        if key is None:
-            return ()
+    def stop_features_for(self, key: Key) -> tuple[str, ...]:
         cached = self._stop_cache.get(key)
         if cached is None and self.paper:
             prev, named = key

@@ -30,6 +30,9 @@ METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers
 #: the paper's figures (one test split of 15 recipes): its evaluator counted a sentence or a
 #: recipe right when it left the gold end state (:func:`bakebot.language.evaluate.end_state`)
 PAPER_FIGURES = {"sentence_accuracy_end_state": 0.49, "recipe_accuracy_end_state": 4 / 15}
+#: how each feature set searches in the paper's protocol: the ``paper`` features as the
+#: paper's code searched (beam 10, depth 7 per sentence; the recipe beam of 2 is the default)
+PROTOCOL_SEARCH: dict[str, tuple[tuple[str, Any], ...]] = {"paper": (("beam_width", 10), ("depth", 7)), "full": ()}
 #: what the paper's Figures 6 (sentences) and 7 (recipes) plot
 CURVE_METRICS = {"sentence": "sentence_accuracy_end_state", "recipe": "recipe_accuracy_end_state"}
 
@@ -141,7 +144,11 @@ def paper_protocol(
     """Mean and spread of the scores over ``n_splits`` random 45/15 splits, per feature set."""
     ids = sorted(r.id for r in recipes)
     parts = splits(ids, n_splits, seed)
-    jobs = [Job(fs, s, len(tr), tuple(tr), tuple(te), seed) for fs in feature_sets for s, (tr, te) in enumerate(parts)]
+    jobs = [
+        Job(fs, s, len(tr), tuple(tr), tuple(te), seed, PROTOCOL_SEARCH.get(fs, ()))
+        for fs in feature_sets
+        for s, (tr, te) in enumerate(parts)
+    ]
     res = run_jobs(jobs, recipes, cache, workers, progress)
     return {fs: _summary([res[j.key()] for j in jobs if j.feature_set == fs]) for fs in feature_sets}
 
@@ -194,7 +201,7 @@ def learning_curve(
     ids = sorted(r.id for r in recipes)
     parts = splits(ids, n_splits, seed)
     jobs = [
-        Job(fs, s, n, tuple(tr[:n]), tuple(te), seed)
+        Job(fs, s, n, tuple(tr[:n]), tuple(te), seed, PROTOCOL_SEARCH.get(fs, ()))
         for fs in feature_sets
         for s, (tr, te) in enumerate(parts)
         for n in sizes

@@ -81,9 +81,7 @@ class ScoreCache:
         key = self.sf.stop_key(state, ctx)
         s = self._stops.get(key)
         if s is None:
-            if key is None:
-                s = 0.0
-            elif self.sf.paper:
+            if self.sf.paper:
                 s = self._sum(self.sf.stop_features_for(key))
             else:
                 s = (self._part(self._left, key[0], self.sf.stop_left_features)
