@@ -64,26 +64,29 @@ def paper(text: str) -> SentenceFeatures:
     return SentenceFeatures(text, recipe_words(INGREDIENTS), "paper")
 
 
-def test_paper_features_count_the_words_that_name_an_argument() -> None:
-    s = paper("Add the flour, then more flour.")
+def test_paper_features_count_the_words_that_equal_an_arguments_name() -> None:
+    # as in the paper's code: a pour's and a mix's bowl, a scrape's bowl and pan, a bake's
+    # pan and minutes, a preheat's degrees; an ingredient's name there equals no word
+    s = paper("Put the flour in the bowl, then mix the bowl well.")
     feats = step(s, start(), pour("flour"))
     assert feats.count("arg=word") == 2
-    assert "pour(flour)|arg=word" in feats
-    assert "pour(flour)|w=flour" in feats and "pour|w=add" in feats
-    assert "arg=word" not in step(s, start(), pour("sugar"))
+    assert "pour(flour)|w=flour" in feats and "pour|w=put" in feats
+    assert step(s, start(), Action(Kind.MIX)).count("arg=word") == 2
+    assert "arg=word" not in step(paper("Add the flour."), start(), pour("flour"))
     heat = paper("Preheat the oven to 350 degrees.")
-    assert "preheat(350)|arg=word" in step(heat, start(), Action(Kind.PREHEAT, 350))
+    assert step(heat, start(), Action(Kind.PREHEAT, 350)).count("arg=word") == 1
     assert "arg=word" not in step(heat, start(), Action(Kind.PREHEAT, 375))
 
 
 def test_paper_stop_features_cross_the_last_action_with_the_words() -> None:
-    s = paper("Add the flour and stir.")
+    s = paper("Add the flour to the bowl and stir.")
     a = pour("flour")
     ctx = SeqContext().after(a, *s.anchors(a))
     feats = s.stop_features(run(start(), [a]), ctx)
     assert "last=pour|w=stir" in feats and "last=pour|w=flour" in feats
-    # the words that name no argument of the sequence
-    assert "noarg|w=stir" in feats and "noarg|w=add" in feats
-    assert "noarg|w=flour" not in feats
-    assert "last=^|w=stir" in s.stop_features(start(), SeqContext())
-    assert "noarg|w=flour" in s.stop_features(start(), SeqContext())
+    # which argument names the sentence says, and the words that name none
+    assert "arg=bowl|arg=word" in feats
+    assert "noarg|w=stir" in feats and "noarg|w=flour" in feats
+    assert "noarg|w=bowl" not in feats
+    empty = s.stop_features(start(), SeqContext())
+    assert "last=^|w=stir" in empty and "noarg|w=bowl" in empty

@@ -7,9 +7,10 @@ stopping, so beam search can rank partial sequences:
 
 ``paper`` features are the paper's: bag-of-words crossed with the presence of each action
 kind and of each action with its argument in the sequence, and, as the paper's public code
-(``kitchen_features.py``) also has them, a count of the words that name an argument as
-written ("flour", "350"), the last action crossed with the words, and the words that name
-no argument of the sequence. ``full`` adds what the paper's
+(``kitchen_features.py``) also has them, a count of the words that equal an argument's name
+there ("bowl", "pan", "350": see :func:`_paper_arg_names`), which of those names the
+sentence says, the last action crossed with the words, and the words that name no
+argument of the sequence. ``full`` adds what the paper's
 errors call for: how and where the sentence names each ingredient (in full, by its head
 noun, by another word of its line, shadowed by a longer name), group phrases ("the dry
 ingredients", "the remaining ingredients", "nuts", "the extracts") crossed with the
@@ -294,11 +295,9 @@ class SentenceFeatures:
             out += [f"{action.kind.value}|w={w}" for w in self.bow]
         if first_action and action.arg is not None:
             out += [f"{action}|w={w}" for w in self.bow]
-            # an argument the sentence names word for word ("flour", "350"): a count, and per argument
-            same = sum(w == str(action.arg) for w in self.arg_words)
-            if same:
-                out += ["arg=word"] * same
-                out.append(f"{action}|arg=word")
+        # a count, over every step, of the words that equal one of its arguments' names
+        names = _paper_arg_names(action)
+        out += ["arg=word"] * sum(w in names for w in self.arg_words)
         return tuple(out)
 
     def static_features(self, skey: Key) -> tuple[str, ...]:
@@ -414,8 +413,8 @@ class SentenceFeatures:
     def stop_key(self, state: KitchenState, ctx: SeqContext) -> Key:
         if self.paper:
             # the last action, and which of the sentence's words name an argument of the sequence
-            args = {str(a.arg) for a in ctx.seen if isinstance(a, Action) and a.arg is not None}
-            return (ctx.prev, frozenset(w for w in self.arg_words if w in args))
+            names = {n for a in ctx.seen if isinstance(a, Action) for n in _paper_arg_names(a)}
+            return (ctx.prev, frozenset(w for w in self.arg_words if w in names))
         times_used = any(m.word_index in ctx.numbers_used for m in self.times)
         temps_used = any(m.word_index in ctx.numbers_used for m in self.temps)
         return (state.unused, ctx.prev, min(ctx.length, 6), times_used, temps_used, bool(state.bowl), state.mixed,
@@ -430,6 +429,7 @@ class SentenceFeatures:
             prev, named = key
             cached = self._stop_cache[key] = (
                 *(f"last={prev}|w={w}" for w in self.bow),
+                *(f"arg={w}|arg=word" for w in sorted(named)),
                 *(f"noarg|w={w}" for w in sorted(set(self.arg_words) - named)),
             )
         if cached is None:
@@ -488,6 +488,24 @@ class SentenceFeatures:
         out.append(f"stop|bowl={bowl}|mixed={mixed}|mw={min(self.n_mixwords, 2)}")
         result = self._fixed_cache[fkey] = tuple(out)
         return result
+
+
+def _paper_arg_names(action: Action) -> tuple[str, ...]:
+    """The names the paper's code gives an action's arguments, which its features compare with
+    the sentence's words: the bowl of a pour and a mix, the bowl and pan of a scrape, the pan
+    and minutes of a bake, a preheat's degrees. An ingredient argument is named by its
+    printed form there ("Ingredients [Flour]"), which no word equals, so it is left out."""
+    kind, arg = action.kind, action.arg
+    number = () if arg is None else (str(arg),)
+    if kind is Kind.POUR or kind is Kind.MIX:
+        return ("bowl",)
+    if kind is Kind.SCRAPE:
+        return ("bowl", "pan")
+    if kind is Kind.BAKE:
+        return ("pan", *number)
+    if kind is Kind.PREHEAT:
+        return number
+    return ()
 
 
 #: each kind's name (``Kind.value`` is a Python-level property; this is a dictionary look-up)
