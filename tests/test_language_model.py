@@ -390,11 +390,11 @@ def test_the_paper_protocol_searches_the_paper_features_as_the_papers_code(monke
 
     jobs: list[protocol.Job] = []
 
-    def run(todo: list[protocol.Job], *args: object) -> dict[str, dict[str, float]]:
+    def fake_run_jobs(todo: list[protocol.Job], *args: object) -> dict[str, dict[str, float]]:
         jobs.extend(todo)
         return {j.key(): {m: 0.5 for m in protocol.METRICS} for j in todo}
 
-    monkeypatch.setattr(protocol, "run_jobs", run)
+    monkeypatch.setattr(protocol, "run_jobs", fake_run_jobs)
     recipes = [SimpleNamespace(id=f"r{n:02d}") for n in range(20)]
     out = protocol.paper_protocol(recipes, n_splits=2)  # type: ignore[arg-type]
     assert {dict(j.config)["beam_width"] for j in jobs if j.feature_set == "paper"} == {10}
