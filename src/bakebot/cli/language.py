@@ -255,8 +255,7 @@ def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_
         return
     typer.echo(f"2012 corpus, {splits} random 45/15 splits, seed {seed}: mean (std); exact sequences, and end "
                "states as the paper's evaluator compared them")
-    heads = ("sentence", "recipe", "sentence, no num", "recipe, no num", "sentence, end state", "recipe, end state")
-    typer.echo(f"{'features':10}" + "".join(f"{h:>21}" for h in heads))
+    typer.echo(f"{'features':10}" + "".join(f"{m.replace('_accuracy', '').replace('_', ' '):>21}" for m in METRICS))
     for fs, f in result.items():
         typer.echo(f"{fs:10}" + "".join(f"{f[m]['mean']:.1%} ({f[m]['std']:.1%})".rjust(21) for m in METRICS))
     paper = [f"{PAPER_FIGURES[m]:.1%}" if m in PAPER_FIGURES else "" for m in METRICS]

@@ -124,7 +124,7 @@ class SentenceFeatures:
         stems = [t.stem for t in tokens]
         self.bow = tuple(sorted({s for s in stems if not s[0].isdigit()}))
         # the words as written, numbers too ("350"), for the paper's word-equals-argument features
-        self.arg_words = tuple(t.word for t in tokens if t.stem not in STOPWORDS)
+        self.arg_words = tuple(t.word for t in tokens if t.stem not in STOPWORDS) if self.paper else ()
         words = [s for s in stems if s.isalpha() and s not in STOPWORDS]
         self.bigrams = tuple(sorted({f"{a}_{b}" for a, b in zip(words, words[1:], strict=False)}))
         self.mentions = find_mentions(tokens, self.ingredients)
@@ -425,15 +425,17 @@ class SentenceFeatures:
 
     def stop_features_for(self, key: Key) -> tuple[str, ...]:
         cached = self._stop_cache.get(key)
-        if cached is None and self.paper:
-            prev, named = key
-            cached = self._stop_cache[key] = (
-                *(f"last={prev}|w={w}" for w in self.bow),
-                *(f"arg={w}|arg=word" for w in sorted(named)),
-                *(f"noarg|w={w}" for w in sorted(set(self.arg_words) - named)),
-            )
         if cached is None:
-            cached = self._stop_cache[key] = self.stop_fixed_features(key[1:]) + self.stop_left_features(key[0])
+            if self.paper:
+                prev, named = key
+                cached = (
+                    *(f"last={prev}|w={w}" for w in self.bow),
+                    *(f"arg={w}|arg=word" for w in sorted(named)),
+                    *(f"noarg|w={w}" for w in sorted(set(self.arg_words) - named)),
+                )
+            else:
+                cached = self.stop_fixed_features(key[1:]) + self.stop_left_features(key[0])
+            self._stop_cache[key] = cached
         return cached
 
     # A stop's features are those of what is left unpoured (its key's first part) and the

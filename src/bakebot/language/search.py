@@ -66,16 +66,9 @@ class ScoreCache:
         if self.sf.paper:
             return self._part(self._steps, key, self.sf.step_features)
         static, order, detail = key
-        s = self._static.get(static)
-        if s is None:
-            s = self._static[static] = self._sum(self.sf.static_features(static))
-        o = self._order.get(order)
-        if o is None:
-            o = self._order[order] = self._sum(self.sf.order_features(order))
-        d = self._detail.get(detail)
-        if d is None:
-            d = self._detail[detail] = self._sum(self.sf.detail_features(detail))
-        return s + o + d
+        return (self._part(self._static, static, self.sf.static_features)
+                + self._part(self._order, order, self.sf.order_features)
+                + self._part(self._detail, detail, self.sf.detail_features))
 
     def stop(self, state: KitchenState, ctx: SeqContext) -> float:
         key = self.sf.stop_key(state, ctx)
@@ -161,16 +154,15 @@ def _best_first(cands: list[Candidate], rank: Callable[[Action], tuple[int, int]
 
     The kitchen's order is only needed within ties, so it is computed only for them.
     """
-    keys = [(-round(c.score, 9), len(c.actions)) for c in cands]
-    order = sorted(range(len(cands)), key=keys.__getitem__)
-    out = [cands[i] for i in order]
-    start = 0
-    for end in range(1, len(order) + 1):
-        if end == len(order) or keys[order[end]] != keys[order[start]]:
-            if end - start > 1:
-                out[start:end] = sorted(out[start:end], key=lambda c: tuple(map(rank, c.actions)))
-            start = end
+    def primary(c: Candidate) -> tuple[float, int]:
+        return -round(c.score, 9), len(c.actions)
+
+    out: list[Candidate] = []
+    for _, group in itertools.groupby(sorted(cands, key=primary), key=primary):
+        tied = list(group)
+        out += sorted(tied, key=lambda c: tuple(map(rank, c.actions))) if len(tied) > 1 else tied
     return out
+
 
 #: the kitchen's own order of action kinds, which breaks exact ties between reorderings
 _KIND_ORDER = {k: n for n, k in enumerate((Kind.GREASE, Kind.POUR, Kind.MIX, Kind.SCRAPE, Kind.PREHEAT, Kind.BAKE,
