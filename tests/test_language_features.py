@@ -90,3 +90,12 @@ def test_paper_stop_features_cross_the_last_action_with_the_words() -> None:
     assert "noarg|w=bowl" not in feats
     empty = s.stop_features(start(), SeqContext())
     assert "last=^|w=stir" in empty and "noarg|w=bowl" in empty
+
+
+def test_a_stop_crosses_the_last_action_with_the_words() -> None:
+    s = sf("Bake until golden, rotating the pan.")
+    state = start()
+    after_bake = s.stop_features(state, SeqContext().after(Action(Kind.BAKE), None, None, None))
+    assert {"stop|last=bake|w=rotat", "stop|last=bake|w=golden"} <= set(after_bake)
+    assert not any(f.startswith("stop|last=") for f in s.stop_features(state, SeqContext()))
+    assert any(f.startswith("empty|w=") for f in s.stop_features(state, SeqContext()))

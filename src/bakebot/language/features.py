@@ -478,7 +478,10 @@ class SentenceFeatures:
                     out += [f"stop|nohuman|lead={v}" for v in self.leads]
                     if self.named:
                         out.append(f"stop|nohuman|used={used}")
-        if length == 0:
+        if length > 0:
+            # the last action crossed with the words, as the paper's code has it for every stop
+            out += [f"stop|last={prev}|w={w}" for w in self.bow]
+        else:
             out += [f"empty|w={w}" for w in self.bow]
             out += [f"empty|cls={c}" for c in self.classes]
             out += [f"empty|lead={v}" for v in self.leads]
