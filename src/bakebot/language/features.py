@@ -16,7 +16,8 @@ noun, by another word of its line, shadowed by a longer name), group phrases ("t
 ingredients", "the remaining ingredients", "nuts", "the extracts") crossed with the
 ingredient's class, text order, the word that leads each clause (its verb: "Slice and
 enjoy" leads with "slice" and "enjoy"), the words around each candidate number, the
-kitchen state, action transitions, and what a sequence leaves unpoured when it stops.
+kitchen state, action transitions, and, when a sequence stops, what it leaves unpoured
+and its last action crossed with the words (as the paper's code has it).
 
 Each step's features depend only on the sentence and a small hashable *key*, so scores
 are cached per sentence and the search costs dictionary look-ups.
