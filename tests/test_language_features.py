@@ -92,6 +92,25 @@ def test_paper_stop_features_cross_the_last_action_with_the_words() -> None:
     assert "last=^|w=stir" in empty and "noarg|w=bowl" in empty
 
 
+def test_a_step_knows_the_clause_verbs_since_the_last_anchored_action() -> None:
+    s = sf("Stir in the sugar until smooth, then fold in the flour.")
+    state = start()
+    sugar, flour, mix = pour("sugar"), pour("flour"), Action(Kind.MIX)
+    # from the start, "stir" leads a clause before the sugar is named
+    assert "pour|span=mix|prev=^" in step(s, state, sugar)
+    after_sugar = SeqContext().after(sugar, *s.anchors(sugar))
+    poured = run(state, [sugar])
+    # "fold" leads a clause between the sugar and the flour: pouring the flour straight on skips it
+    assert "pour|span=mix|prev=pour" in s.step_features(s.step_key(poured, flour, after_sugar))
+    assert "mix|span=mix|prev=pour" in s.step_features(s.step_key(poured, mix, after_sugar))
+    after_flour = after_sugar.after(flour, *s.anchors(flour))
+    both = run(poured, [flour])
+    assert not any("|span=" in f for f in s.step_features(s.step_key(both, mix, after_flour)))
+    plain = sf("Add the sugar and the flour.")
+    plain_ctx = SeqContext().after(sugar, *plain.anchors(sugar))
+    assert not any("|span=" in f for f in plain.step_features(plain.step_key(poured, flour, plain_ctx)))
+
+
 def test_a_stop_crosses_the_last_action_with_the_words() -> None:
     s = sf("Bake until golden, rotating the pan.")
     state = start()

@@ -15,7 +15,10 @@ errors call for: how and where the sentence names each ingredient (in full, by i
 noun, by another word of its line, shadowed by a longer name), group phrases ("the dry
 ingredients", "the remaining ingredients", "nuts", "the extracts") crossed with the
 ingredient's class, text order, the word that leads each clause (its verb: "Slice and
-enjoy" leads with "slice" and "enjoy"), the words around each candidate number, the
+enjoy" leads with "slice" and "enjoy"), the classes of the clause verbs a step comes after
+(those between the last action placed in the text and this one: "Stir in the flour, then
+fold in the oats" has a mixing verb between the flour and the oats), the words around each
+candidate number, the
 kitchen state, action transitions, and, when a sequence stops, what it leaves unpoured
 and its last action crossed with the words (as the paper's code has it).
 
@@ -154,6 +157,13 @@ class SentenceFeatures:
         self.leads = tuple(sorted(leads))
         self.lead_positions = frozenset(i for i, _ in lead_at)
         self.lead_classes = tuple(c for c, words in WORD_CLASSES.items() if leads & words)
+        lead_cls = []
+        for i, v in lead_at:
+            cs = tuple(c for c, words in WORD_CLASSES.items() if v in words) + (("mix",) if v in MIX_WORDS else ())
+            if cs:
+                lead_cls.append((i, cs))
+        self._lead_cls = tuple(lead_cls)
+        self._span_cache: dict[tuple[int, int], tuple[str, ...]] = {}
         self.mentioned = sorted(
             (m.position, iid) for iid, m in self.mentions.items() if m.kind != NONE and m.position is not None
         )
@@ -212,7 +222,8 @@ class SentenceFeatures:
     # search scores each part once per sentence and a step is three look-ups:
     #   static: (kind, a pour's ingredient or None, whether the kind is new): the sentence's
     #           words, and how it names the ingredient; the long part;
-    #   order:  (kind, previous action, length, text order);
+    #   order:  (kind, previous action, length, text order, the classes of the clause leads
+    #           after the last anchored action: up to this step's anchor, or to the end);
     #   detail: the kind and what its features read of the kitchen state and the sequence.
 
     def step_key(self, state: KitchenState, action: Action, ctx: SeqContext) -> Key:
@@ -227,7 +238,8 @@ class SentenceFeatures:
         elif list_index is not None and ctx.list_index >= 0:
             order = "linc" if list_index > ctx.list_index else "ldec"
         prev = ctx.prev
-        order_key = (kind, prev, ctx.length if ctx.length < 3 else 3, order)
+        order_key = (kind, prev, ctx.length if ctx.length < 3 else 3, order,
+                     self._span(ctx.anchor, 1 << 30 if anchor is None else anchor))
         if kind is Kind.POUR:
             iid: str = action.arg  # type: ignore[assignment]  # a pour's argument is its ingredient id
             unused = state.unused
@@ -273,6 +285,14 @@ class SentenceFeatures:
         else:
             detail = (kind,)  # the 2012 corpus's no-ops: nothing of the state
         return ((kind, None, first), order_key, detail)
+
+    def _span(self, low: int, high: int) -> tuple[str, ...]:
+        """The classes of the clause leads strictly between two text positions."""
+        got = self._span_cache.get((low, high))
+        if got is None:
+            got = tuple(sorted({c for i, cs in self._lead_cls if low < i < high for c in cs}))
+            self._span_cache[(low, high)] = got
+        return got
 
     def _named_used(self, state: KitchenState) -> int:
         """How many of the ingredients the sentence names are already poured (0, 1, 2 or more)."""
@@ -323,11 +343,12 @@ class SentenceFeatures:
     @staticmethod
     def order_features(okey: Key) -> tuple[str, ...]:
         """A ``full`` step's features of the previous action, the length so far and the text order."""
-        kind, prev, length, order = okey
+        kind, prev, length, order, span = okey
         k = kind.value
+        spans = tuple(f"{k}|span={c}|prev={prev}" for c in span)
         if order == "na":
-            return (f"{k}|prev={prev}", f"{k}|len={length}")
-        return (f"{k}|prev={prev}", f"{k}|len={length}", f"{k}|ord={order}", f"{k}|ord={order}|prev={prev}")
+            return (f"{k}|prev={prev}", f"{k}|len={length}", *spans)
+        return (f"{k}|prev={prev}", f"{k}|len={length}", f"{k}|ord={order}", f"{k}|ord={order}|prev={prev}", *spans)
 
     def detail_features(self, dkey: Key) -> tuple[str, ...]:
         """A ``full`` step's features of the kitchen state and the sequence, by kind."""
