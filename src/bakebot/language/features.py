@@ -18,9 +18,8 @@ ingredient's class, text order, the word that leads each clause (its verb: "Slic
 enjoy" leads with "slice" and "enjoy"), the classes of the clause verbs a step comes after
 (those between the last action placed in the text and this one: "Stir in the flour, then
 fold in the oats" has a mixing verb between the flour and the oats), the words around each
-candidate number, the
-kitchen state, action transitions, and, when a sequence stops, what it leaves unpoured
-and its last action crossed with the words (as the paper's code has it).
+candidate number, the kitchen state, action transitions, and, when a sequence stops, what
+it leaves unpoured and its last action crossed with the words (as the paper's code has it).
 
 Each step's features depend only on the sentence and a small hashable *key*, so scores
 are cached per sentence and the search costs dictionary look-ups.
@@ -238,8 +237,8 @@ class SentenceFeatures:
         elif list_index is not None and ctx.list_index >= 0:
             order = "linc" if list_index > ctx.list_index else "ldec"
         prev = ctx.prev
-        order_key = (kind, prev, ctx.length if ctx.length < 3 else 3, order,
-                     self._span(ctx.anchor, 1 << 30 if anchor is None else anchor))
+        span = self._span(ctx.anchor, _END if anchor is None else anchor) if self._lead_cls else ()
+        order_key = (kind, prev, ctx.length if ctx.length < 3 else 3, order, span)
         if kind is Kind.POUR:
             iid: str = action.arg  # type: ignore[assignment]  # a pour's argument is its ingredient id
             unused = state.unused
@@ -537,6 +536,8 @@ def _paper_arg_names(action: Action) -> tuple[str, ...]:
 
 #: each kind's name (``Kind.value`` is a Python-level property; this is a dictionary look-up)
 _NAME = {k: k.value for k in Kind}
+#: a text position after every word: the end of the sentence
+_END = 1 << 30
 _NO_MENTION = Mention(NONE, None, "", False, False)
 _CUE_WORDS = frozenset(w for need, _ in CUES.values() for w in need)
 
