@@ -104,6 +104,7 @@ class SentenceFeatures:
     leads: tuple[str, ...] = field(init=False)
     lead_classes: tuple[str, ...] = field(init=False)
     lead_positions: frozenset[int] = field(init=False)
+    _lead_cls: tuple[tuple[int, tuple[str, ...]], ...] = field(init=False)  # each classed lead: position, classes
     mentioned: list[tuple[int, str]] = field(init=False)
     named: frozenset[str] = field(init=False)
     pourable: frozenset[str] | None = field(init=False)
@@ -117,6 +118,7 @@ class SentenceFeatures:
     _stop_cache: dict[Key, tuple[str, ...]] = field(init=False)
     _left_cache: dict[tuple[str, ...], tuple[str, ...]] = field(init=False)
     _fixed_cache: dict[Key, tuple[str, ...]] = field(init=False)
+    _span_cache: dict[tuple[int, int], tuple[str, ...]] = field(init=False)
 
     def __post_init__(self) -> None:
         if self.feature_set not in FEATURE_SETS:
@@ -155,14 +157,12 @@ class SentenceFeatures:
         leads = {s for _, s in lead_at}
         self.leads = tuple(sorted(leads))
         self.lead_positions = frozenset(i for i, _ in lead_at)
-        self.lead_classes = tuple(c for c, words in WORD_CLASSES.items() if leads & words)
-        lead_cls = []
-        for i, v in lead_at:
-            cs = tuple(c for c, words in WORD_CLASSES.items() if v in words) + (("mix",) if v in MIX_WORDS else ())
-            if cs:
-                lead_cls.append((i, cs))
-        self._lead_cls = tuple(lead_cls)
-        self._span_cache: dict[tuple[int, int], tuple[str, ...]] = {}
+        per_lead = (
+            (i, tuple(c for c, words in WORD_CLASSES.items() if v in words) + (("mix",) if v in MIX_WORDS else ()))
+            for i, v in lead_at
+        )
+        self._lead_cls = tuple((i, cs) for i, cs in per_lead if cs)
+        self.lead_classes = tuple(c for c in WORD_CLASSES if any(c in cs for _, cs in self._lead_cls))
         self.mentioned = sorted(
             (m.position, iid) for iid, m in self.mentions.items() if m.kind != NONE and m.position is not None
         )
@@ -178,6 +178,7 @@ class SentenceFeatures:
         self._stop_cache = {}
         self._left_cache = {}
         self._fixed_cache = {}
+        self._span_cache = {}
         # Candidate generation: a sentence that names no group ("the dry ingredients", "the
         # rest", "the mixture") pours only what it names; the model scores among those.
         self.pourable = None if self.cues or self.paper else frozenset(i for _, i in self.mentioned)
@@ -344,10 +345,10 @@ class SentenceFeatures:
         """A ``full`` step's features of the previous action, the length so far and the text order."""
         kind, prev, length, order, span = okey
         k = kind.value
-        spans = tuple(f"{k}|span={c}|prev={prev}" for c in span)
-        if order == "na":
-            return (f"{k}|prev={prev}", f"{k}|len={length}", *spans)
-        return (f"{k}|prev={prev}", f"{k}|len={length}", f"{k}|ord={order}", f"{k}|ord={order}|prev={prev}", *spans)
+        out: tuple[str, ...] = (f"{k}|prev={prev}", f"{k}|len={length}")
+        if order != "na":
+            out += (f"{k}|ord={order}", f"{k}|ord={order}|prev={prev}")
+        return out + tuple(f"{k}|span={c}|prev={prev}" for c in span)
 
     def detail_features(self, dkey: Key) -> tuple[str, ...]:
         """A ``full`` step's features of the kitchen state and the sequence, by kind."""
