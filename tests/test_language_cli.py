@@ -233,6 +233,27 @@ def test_evaluate_folds_trains_with_the_given_regularisation(tmp_path: Path) -> 
     assert len(list((tmp_path / "cache").glob("*.json"))) == 6
 
 
+def test_ablate_leaves_feature_groups_out_of_train_and_folds(tmp_path: Path) -> None:
+    out = tmp_path / "ablated.json"
+    code, text = invoke("train", "--corpus", CORPUS, "--ablate", "span,bigrams", "--ablate", "words", "-o", out)
+    assert code == 0, text
+    data = json.loads(out.read_text(encoding="utf-8"))
+    assert data["config"]["ablate"] == ["bigrams", "span", "words"]
+    assert not any("|w=" in f or "|bi=" in f or "|span=" in f for f in data["weights"])
+    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--ablate", "span")
+    assert code == 0
+    assert "seed 0, full features, ablate span" in text
+    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--ablate", "span", "--json")
+    assert json.loads(text)["config"] == {"ablate": ["span"]}
+
+
+def test_ablate_refuses_unknown_groups_and_needs_folds(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    err = fails(capsys, "train", "--corpus", CORPUS, "--ablate", "spam", "-o", tmp_path / "m.json")
+    assert "unknown feature group 'spam'" in err and "words, bigrams" in err
+    assert not (tmp_path / "m.json").exists()
+    assert "add --folds" in fails(capsys, "evaluate", "--corpus", CORPUS, "--ablate", "span")
+
+
 def test_evaluate_refuses_regularisation_it_cannot_use(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert "add --folds" in fails(capsys, "evaluate", "--corpus", CORPUS, "--l2", "1")
     err = fails(capsys, "evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--lexical-l2", "-1")

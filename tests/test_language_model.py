@@ -10,8 +10,9 @@ import pytest
 from bakebot.corpus import CorpusRecipe, load_corpus
 from bakebot.errors import BakebotError, ModelError
 from bakebot.kitchen import EXTENDED, PAPER_2012, Kind, KitchenState, bake, human, mix, pour, preheat, run, scrape
-from bakebot.language import Grounder, code_hash, data_hash
+from bakebot.language import Grounder, code_hash, data_hash, load_model
 from bakebot.language.evaluate import differences, end_state, evaluate
+from bakebot.language.features import FEATURE_GROUPS, in_groups
 from bakebot.language.model import lenient_states
 from bakebot.language.protocol import folds
 
@@ -401,3 +402,40 @@ def test_the_paper_protocol_searches_the_paper_features_as_the_papers_code(monke
     assert all(j.config == () for j in jobs if j.feature_set == "full")
     assert len(jobs) == 4
     assert out["paper"]["recipe_accuracy_end_state"] == {"mean": 0.5, "std": 0.0}
+
+
+# -- ablation -----------------------------------------------------------------------------
+
+
+def test_an_ablated_group_gets_no_weight_and_the_rest_still_train(recipes: list[CorpusRecipe]) -> None:
+    full = Grounder(random_state=0, rounds=1).fit(recipes[:3])
+    ablated = Grounder(random_state=0, rounds=1, ablate=("span", "bigrams")).fit(recipes[:3])
+    assert any(in_groups(f, ("span",)) for f in full.weights_)
+    assert any(in_groups(f, ("bigrams",)) for f in full.weights_)
+    assert ablated.weights_
+    assert not any(in_groups(f, ("span", "bigrams")) for f in ablated.weights_)
+    # what is left is trained as before: the other groups keep weights
+    assert any(in_groups(f, ("mentions",)) for f in ablated.weights_)
+
+
+def test_the_feature_groups_cover_the_shipped_model_but_the_biases() -> None:
+    weights = load_model().weights_
+    for group in FEATURE_GROUPS:
+        assert any(in_groups(f, (group,)) for f in weights), group
+    rest = {f for f in weights if not in_groups(f, tuple(FEATURE_GROUPS))}
+    assert rest and all(f.endswith(("|bias", "|first=True", "|first=False")) for f in rest), sorted(rest)
+
+
+def test_ablate_is_checked_and_round_trips_through_the_model_file(
+    recipes: list[CorpusRecipe], tmp_path: Path
+) -> None:
+    with pytest.raises(ModelError, match="unknown feature group 'spam'.*the groups are words"):
+        Grounder(ablate=("spam",))
+    with pytest.raises(ModelError, match="list of feature groups"):
+        Grounder(ablate="span")  # type: ignore[arg-type]
+    g = Grounder(ablate=("span", "bigrams", "span"))
+    assert g.ablate == ("bigrams", "span")
+    model = Grounder(random_state=0, rounds=1, ablate=("span",)).fit(recipes[:2])
+    model.save(tmp_path / "m.json")
+    assert json.loads((tmp_path / "m.json").read_text())["config"]["ablate"] == ["span"]
+    assert Grounder.load(tmp_path / "m.json").ablate == ("span",)

@@ -12,6 +12,7 @@ from bakebot.corpus import CorpusRecipe, default_corpus, load_corpus
 from bakebot.errors import BakebotError, CorpusError
 from bakebot.kitchen import format_actions
 from bakebot.language import Grounder, data_hash, load_model
+from bakebot.language.features import FEATURE_GROUPS
 
 LOW_P = 0.5
 
@@ -46,6 +47,21 @@ def _corpus_dirs(corpus: list[Path] | None, default: str) -> list[Path]:
 
 
 Corpus = Annotated[list[Path] | None, typer.Option("--corpus", help="Corpus folders (searched for *.json).")]
+Ablate = Annotated[
+    list[str] | None,
+    typer.Option("--ablate", help="A feature group to leave out, to measure what it adds (repeat for more): "
+                 + ", ".join(FEATURE_GROUPS) + "."),
+]
+
+
+def _ablate(groups: list[str] | None) -> tuple[str, ...]:
+    """The feature groups of ``--ablate`` (each may be a comma-separated list), checked."""
+    names = tuple(g.strip() for arg in groups or () for g in arg.split(",") if g.strip())
+    unknown = [g for g in names if g not in FEATURE_GROUPS]
+    if unknown:
+        raise BakebotError(f"--ablate: unknown feature group {', '.join(map(repr, unknown))}; "
+                           f"the groups are {', '.join(FEATURE_GROUPS)}")
+    return tuple(sorted(set(names)))
 
 
 def train_cmd(
@@ -57,10 +73,13 @@ def train_cmd(
     lexical_l2: Annotated[
         float, typer.Option(help="How many times more L2 the word features get (full features).")
     ] = Grounder.lexical_l2,
+    ablate: Ablate = None,
 ) -> None:
     """Train the grounding model on labelled corpora and write it as a JSON model file."""
+    groups = _ablate(ablate)
     recipes = _load(_corpus_dirs(corpus, "bakebot/train"))
-    model = Grounder(feature_set=features, random_state=seed, l2=l2, lexical_l2=lexical_l2).fit(recipes)
+    model = Grounder(feature_set=features, random_state=seed, l2=l2, lexical_l2=lexical_l2, ablate=groups)
+    model.fit(recipes)
     model.save(output, data_hash(recipes))
     rounds = model.training_["rounds"]
     typer.echo(
@@ -127,11 +146,15 @@ def evaluate_cmd(
         typer.Option(help="Score margin that ends a prediction's search early (default: the model's own; "
                      "with --folds: of the models trained)."),
     ] = None,
+    ablate: Ablate = None,
 ) -> None:
     """Score the model (or sentence splitting) against a labelled corpus."""
-    config = {k: v for k, v in (("l2", l2), ("lexical_l2", lexical_l2)) if v is not None}
+    config: dict[str, object] = {k: v for k, v in (("l2", l2), ("lexical_l2", lexical_l2)) if v is not None}
+    groups = _ablate(ablate)
+    if groups:
+        config["ablate"] = groups
     if config and folds is None:
-        raise BakebotError("--l2 and --lexical-l2 set the models --folds trains; add --folds K")
+        raise BakebotError("--l2, --lexical-l2 and --ablate set the models --folds trains; add --folds K")
     if margin is not None:
         if not margin > 0:
             raise BakebotError(f"--margin must be > 0; got {margin}")
@@ -190,7 +213,7 @@ def _segmentation(dirs: list[Path], as_json: bool) -> None:
     )
 
 
-def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: bool, config: dict[str, float]) -> None:
+def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: bool, config: dict[str, object]) -> None:
     from bakebot.language.protocol import cross_validate
 
     recipes = _load(dirs)
@@ -204,7 +227,8 @@ def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: boo
         typer.echo(json.dumps(res, indent=2))
         return
     f = res["full"]
-    settings = "".join(f", {name} {value}" for name, value in res["config"].items())
+    settings = "".join(f", {name} {'+'.join(value) if isinstance(value, tuple) else value}"
+                       for name, value in res["config"].items())
     typer.echo(f"{k}-fold cross-validation over {res['recipes']} recipes, seed {seed}, full features{settings}")
     typer.echo(f"{'sentences right, all folds':36}{f['sentences_right']}/{f['sentences']} "
                f"({f['sentences_right'] / f['sentences']:.1%})")

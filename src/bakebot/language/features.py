@@ -517,6 +517,28 @@ class SentenceFeatures:
         return result
 
 
+#: the groups of features an ablation (``Grounder(ablate=...)``) leaves out, each by the marks
+#: its feature names carry; a feature of several groups goes with any one of them
+FEATURE_GROUPS: dict[str, tuple[str, ...]] = {
+    "words": ("|w=",),  # the bag of words, crossed with each kind, stop and empty sequence
+    "bigrams": ("|bi=",),
+    "leads": ("|lead=", "|leadcls=", "|lcls="),  # the words that lead the clauses, and their classes
+    "classes": ("|cls=",),  # the word classes of the sentence's free words
+    "span": ("|span=",),  # the clause verbs' classes since the last anchored action
+    "groups": ("|cue=", "|leftcue=", "|none|cat="),  # group phrases: "the dry ingredients", "nuts"
+    "mentions": ("|m=",),  # how the sentence names a pour's ingredient, and what a stop leaves named
+    "lines": ("|line=", "|head="),  # the words of a pour's ingredient line and its head noun
+    "numbers": ("|unit=", "|nctx=", "|nonum", "_unused", "|of="),
+    "state": ("|mixed=", "|pan=", "|heated=", "|bowl=", "|baked=", "|greased=", "|same=", "|used="),
+    "order": ("|ord=", "|skip=", "|lskip=", "|samepos=", "|prev=", "|len=", "|since=", "|nmix=", "|nth="),
+}
+
+
+def in_groups(name: str, groups: tuple[str, ...]) -> bool:
+    """Whether the feature ``name`` belongs to any of the :data:`FEATURE_GROUPS` ``groups``."""
+    return any(mark in name for g in groups for mark in FEATURE_GROUPS[g])
+
+
 def _paper_arg_names(action: Action) -> tuple[str, ...]:
     """The names the paper's code gives an action's arguments, which its features compare with
     the sentence's words: the bowl of a pour and a mix, the bowl and pan of a scrape, the pan
@@ -542,4 +564,4 @@ _END = 1 << 30
 _NO_MENTION = Mention(NONE, None, "", False, False)
 _CUE_WORDS = frozenset(w for need, _ in CUES.values() for w in need)
 
-__all__ = ["CATEGORIES", "FEATURE_SETS", "SentenceFeatures", "SeqContext"]
+__all__ = ["CATEGORIES", "FEATURE_GROUPS", "FEATURE_SETS", "SentenceFeatures", "SeqContext", "in_groups"]

@@ -30,7 +30,7 @@ from bakebot.errors import ModelError, PreconditionError
 from bakebot.files import write_text_atomic
 from bakebot.kitchen import EXTENDED, Action, ActionSpace, KitchenState, apply
 from bakebot.kitchen.state import SPACES, transition
-from bakebot.language.features import FEATURE_SETS, SentenceFeatures, SeqContext
+from bakebot.language.features import FEATURE_GROUPS, FEATURE_SETS, SentenceFeatures, SeqContext, in_groups
 from bakebot.language.mentions import IngredientWords, ingredient_words
 from bakebot.language.search import Candidate, RecipePath, ScoreCache, search_recipe, search_sentence
 
@@ -90,6 +90,10 @@ class Grounder:
     below the best finished one (training searches without the cut). 6 was chosen by
     4-fold cross-validation over train and dev (``bakebot evaluate --folds 4 --margin X``,
     shown in the README): it gets as many sentences right as 8 and parses faster.
+
+    ``ablate`` names :data:`~bakebot.language.features.FEATURE_GROUPS` to leave out: their
+    features get no weight, so what each group adds can be measured
+    (``bakebot evaluate --folds 4 --ablate span``).
     """
 
     feature_set: str = "full"
@@ -104,6 +108,7 @@ class Grounder:
     margin: float = 6.0
     paper_negatives: bool = False
     random_state: int = 0
+    ablate: tuple[str, ...] = ()
     weights_: dict[str, float] = field(default_factory=dict, repr=False)
     training_: dict[str, Any] = field(default_factory=dict, repr=False)
     space_: ActionSpace = field(default=EXTENDED, repr=False)
@@ -118,13 +123,22 @@ class Grounder:
             raise ModelError(f"margin must be > 0; got {self.margin}")
         if self.l2 < 0 or self.lexical_l2 < 0:
             raise ModelError(f"l2 and lexical_l2 must be >= 0; got {self.l2} and {self.lexical_l2}")
+        if isinstance(self.ablate, str):
+            raise ModelError(f"ablate must be a list of feature groups; got the string {self.ablate!r}")
+        unknown = sorted(set(self.ablate) - set(FEATURE_GROUPS))
+        if unknown:
+            raise ModelError(f"unknown feature group {', '.join(map(repr, unknown))} to ablate; "
+                             f"the groups are {', '.join(FEATURE_GROUPS)}")
+        self.ablate = tuple(sorted(set(self.ablate)))
 
     # -- configuration ------------------------------------------------------------------
 
     def config(self) -> dict[str, Any]:
-        return {k: getattr(self, k) for k in (
+        """The hyperparameters, as the model file holds them (JSON: the ablated groups as a list)."""
+        out = {k: getattr(self, k) for k in (
             "feature_set", "beam_width", "depth", "max_depth", "recipe_beam", "l2", "lexical_l2", "rounds", "negatives",
             "margin", "paper_negatives", "random_state")}
+        return out | {"ablate": list(self.ablate)}
 
     def depth_for(self, state: KitchenState) -> int:
         if self.feature_set == "paper":
@@ -169,6 +183,7 @@ class Grounder:
             for neg in _edits(ex):
                 pool.setdefault(neg)
         index: dict[str, int] = {}
+        kept: dict[str, bool] = {}  # whether a feature is kept, for the ablation
         weights: dict[str, float] = {}
         w = np.zeros(0)
         history = []
@@ -184,7 +199,7 @@ class Grounder:
                         added += 1
             if rnd > 0 and added == 0:
                 break
-            X, groups, gold_rows = self._design(examples, pools, index)
+            X, groups, gold_rows = self._design(examples, pools, index, kept)
             w = np.concatenate([w, np.zeros(len(index) - len(w))])
             # (the paper's features are all words: one penalty for all of them)
             names = sorted(index, key=index.__getitem__)
@@ -203,11 +218,19 @@ class Grounder:
             return c.state != ex.final  # the paper's negatives: a wrong final state
         return c.actions != ex.gold
 
+    def _kept(self, name: str, kept: dict[str, bool]) -> bool:
+        """Whether the feature ``name`` is outside the ablated groups (memoised in ``kept``)."""
+        keep = kept.get(name)
+        if keep is None:
+            keep = kept[name] = not in_groups(name, self.ablate)
+        return keep
+
     def _design(
         self,
         examples: list[Example],
         pools: list[dict[tuple[Action, ...], None]],
         index: dict[str, int],
+        kept: dict[str, bool],
     ) -> tuple[scipy.sparse.csr_matrix, np.ndarray, np.ndarray]:
         rows: list[int] = []
         cols: list[int] = []
@@ -219,7 +242,10 @@ class Grounder:
             gold_rows.append(r)  # the gold is each pool's first entry
             for acts in pool:
                 counts: dict[int, float] = {}
-                for f in sequence_features(ex.sf, ex.start, acts, ex.space):
+                feats = sequence_features(ex.sf, ex.start, acts, ex.space)
+                if self.ablate:
+                    feats = [f for f in feats if self._kept(f, kept)]
+                for f in feats:
                     j = index.setdefault(f, len(index))
                     counts[j] = counts.get(j, 0.0) + 1.0
                 for j, v in counts.items():
