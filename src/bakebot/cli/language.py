@@ -55,13 +55,9 @@ Ablate = Annotated[
 
 
 def _ablate(groups: list[str] | None) -> tuple[str, ...]:
-    """The feature groups of ``--ablate`` (each may be a comma-separated list), checked."""
-    names = tuple(g.strip() for arg in groups or () for g in arg.split(",") if g.strip())
-    unknown = [g for g in names if g not in FEATURE_GROUPS]
-    if unknown:
-        raise BakebotError(f"--ablate: unknown feature group {', '.join(map(repr, unknown))}; "
-                           f"the groups are {', '.join(FEATURE_GROUPS)}")
-    return tuple(sorted(set(names)))
+    """The feature groups of ``--ablate``, each of which may be a comma-separated list
+    (:class:`Grounder` checks the names)."""
+    return tuple(g.strip() for arg in groups or () for g in arg.split(",") if g.strip())
 
 
 def train_cmd(
@@ -76,9 +72,8 @@ def train_cmd(
     ablate: Ablate = None,
 ) -> None:
     """Train the grounding model on labelled corpora and write it as a JSON model file."""
-    groups = _ablate(ablate)
+    model = Grounder(feature_set=features, random_state=seed, l2=l2, lexical_l2=lexical_l2, ablate=_ablate(ablate))
     recipes = _load(_corpus_dirs(corpus, "bakebot/train"))
-    model = Grounder(feature_set=features, random_state=seed, l2=l2, lexical_l2=lexical_l2, ablate=groups)
     model.fit(recipes)
     model.save(output, data_hash(recipes))
     rounds = model.training_["rounds"]
