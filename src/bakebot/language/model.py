@@ -37,7 +37,7 @@ from bakebot.language.search import Candidate, RecipePath, ScoreCache, search_re
 MODEL_FORMAT = 1
 
 #: the marks of word features (bag of words, bigrams, clause-leading words): many, each seen rarely
-_LEXICAL = ("|w=", "|bi=", "|lead=")
+_LEXICAL = (*FEATURE_GROUPS["words"], *FEATURE_GROUPS["bigrams"], "|lead=")
 
 
 @dataclass(frozen=True)
@@ -183,7 +183,6 @@ class Grounder:
             for neg in _edits(ex):
                 pool.setdefault(neg)
         index: dict[str, int] = {}
-        kept: dict[str, bool] = {}  # whether a feature is kept, for the ablation
         weights: dict[str, float] = {}
         w = np.zeros(0)
         history = []
@@ -199,7 +198,7 @@ class Grounder:
                         added += 1
             if rnd > 0 and added == 0:
                 break
-            X, groups, gold_rows = self._design(examples, pools, index, kept)
+            X, groups, gold_rows = self._design(examples, pools, index)
             w = np.concatenate([w, np.zeros(len(index) - len(w))])
             # (the paper's features are all words: one penalty for all of them)
             names = sorted(index, key=index.__getitem__)
@@ -218,19 +217,11 @@ class Grounder:
             return c.state != ex.final  # the paper's negatives: a wrong final state
         return c.actions != ex.gold
 
-    def _kept(self, name: str, kept: dict[str, bool]) -> bool:
-        """Whether the feature ``name`` is outside the ablated groups (memoised in ``kept``)."""
-        keep = kept.get(name)
-        if keep is None:
-            keep = kept[name] = not in_groups(name, self.ablate)
-        return keep
-
     def _design(
         self,
         examples: list[Example],
         pools: list[dict[tuple[Action, ...], None]],
         index: dict[str, int],
-        kept: dict[str, bool],
     ) -> tuple[scipy.sparse.csr_matrix, np.ndarray, np.ndarray]:
         rows: list[int] = []
         cols: list[int] = []
@@ -238,13 +229,14 @@ class Grounder:
         groups = [0]
         gold_rows = []
         r = 0
+        kept = functools.cache(lambda name: not in_groups(name, self.ablate))  # outside the ablated groups
         for ex, pool in zip(examples, pools, strict=True):
             gold_rows.append(r)  # the gold is each pool's first entry
             for acts in pool:
                 counts: dict[int, float] = {}
                 feats = sequence_features(ex.sf, ex.start, acts, ex.space)
                 if self.ablate:
-                    feats = [f for f in feats if self._kept(f, kept)]
+                    feats = [f for f in feats if kept(f)]
                 for f in feats:
                     j = index.setdefault(f, len(index))
                     counts[j] = counts.get(j, 0.0) + 1.0
