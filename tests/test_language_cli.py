@@ -254,6 +254,31 @@ def test_ablate_refuses_unknown_groups_and_needs_folds(tmp_path: Path, capsys: p
     assert "add --folds" in fails(capsys, "evaluate", "--corpus", CORPUS, "--ablate", "span")
 
 
+def test_the_paper_protocol_takes_settings_for_its_full_models(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    legacy = json.loads((Path(__file__).parent / "fixtures" / "corpus" / "legacy-2012-cookies.json").read_text())
+    corpus = tmp_path / "bakebot-2012"
+    corpus.mkdir()
+    for n in range(16):  # a 45/15 split needs more than 15 recipes
+        (corpus / f"legacy-{n:02d}.json").write_text(json.dumps(legacy | {"id": f"legacy-{n:02d}"}))
+    out = tmp_path / "out"
+    args = ("evaluate", "--protocol", "paper", "--splits", "1", "--corpus", corpus, "--out", out)
+    code, text = invoke(*args, "--ablate", "numbers")
+    assert code == 0, text
+    assert "1 random 45/15 splits, seed 0, full features, ablate numbers:" in text
+    code, text = invoke(*args, "--ablate", "numbers", "--json")
+    data = json.loads(text)
+    assert data["config"] == {"ablate": ["numbers"]} and set(data) == {"paper", "full", "config"}
+    assert len(list((out / "cache").glob("*.json"))) == 2  # the second run read both jobs back
+    code, text = invoke(*args, "--json")
+    assert set(json.loads(text)) == {"paper", "full"}  # the shape when no setting is given
+    # the paper baseline is the same job with or without the settings; the full model is not
+    assert len(list((out / "cache").glob("*.json"))) == 3
+    assert "--learning-curve takes none" in fails(capsys, *args, "--learning-curve", "--ablate", "numbers")
+    assert "unknown feature group 'spam'" in fails(capsys, *args, "--ablate", "spam")
+
+
 def test_evaluate_refuses_regularisation_it_cannot_use(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert "add --folds" in fails(capsys, "evaluate", "--corpus", CORPUS, "--l2", "1")
     err = fails(capsys, "evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--lexical-l2", "-1")

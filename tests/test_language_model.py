@@ -402,6 +402,17 @@ def test_the_paper_protocol_searches_the_paper_features_as_the_papers_code(monke
     assert all(j.config == () for j in jobs if j.feature_set == "full")
     assert len(jobs) == 4
     assert out["paper"]["recipe_accuracy_end_state"] == {"mean": 0.5, "std": 0.0}
+    assert "config" not in out
+    # settings go to the full models only; the paper baseline runs as before
+    jobs.clear()
+    out = protocol.paper_protocol(recipes, n_splits=2, config={"ablate": ("numbers",), "l2": 2.0})  # type: ignore[arg-type]
+    assert {j.config for j in jobs if j.feature_set == "full"} == {(("ablate", ("numbers",)), ("l2", 2.0))}
+    assert {dict(j.config)["beam_width"] for j in jobs if j.feature_set == "paper"} == {10}
+    assert out["config"] == {"ablate": ("numbers",), "l2": 2.0}
+    jobs.clear()
+    with pytest.raises(ModelError, match="unknown feature group"):
+        protocol.paper_protocol(recipes, n_splits=2, config={"ablate": ("spam",)})  # type: ignore[arg-type]
+    assert not jobs  # refused before any model is trained
 
 
 # -- ablation -----------------------------------------------------------------------------

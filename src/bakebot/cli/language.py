@@ -132,14 +132,17 @@ def evaluate_cmd(
     beam: Annotated[
         int | None, typer.Option(min=1, help="Beam width of the sentence search (default: the model's own).")
     ] = None,
-    l2: Annotated[float | None, typer.Option(help="With --folds: the L2 of the models trained.")] = None,
+    l2: Annotated[
+        float | None, typer.Option(help="With --folds or --protocol paper: the L2 of the full models trained.")
+    ] = None,
     lexical_l2: Annotated[
-        float | None, typer.Option(help="With --folds: the word features' L2 factor of the models trained.")
+        float | None,
+        typer.Option(help="With --folds or --protocol paper: the word features' L2 factor of the full models trained."),
     ] = None,
     margin: Annotated[
         float | None,
         typer.Option(help="Score margin that ends a prediction's search early (default: the model's own; "
-                     "with --folds: of the models trained)."),
+                     "with --folds or --protocol paper: of the full models trained)."),
     ] = None,
     ablate: Ablate = None,
 ) -> None:
@@ -148,8 +151,9 @@ def evaluate_cmd(
     groups = _ablate(ablate)
     if groups:
         config["ablate"] = groups
-    if config and folds is None:
-        raise BakebotError("--l2, --lexical-l2 and --ablate set the models --folds trains; add --folds K")
+    if config and (folds is None and protocol is None or learning_curve):
+        raise BakebotError("--l2, --lexical-l2 and --ablate set the full models that --folds or --protocol paper "
+                           "trains; add --folds K or --protocol paper (--learning-curve takes none of them)")
     if margin is not None:
         if not margin > 0:
             raise BakebotError(f"--margin must be > 0; got {margin}")
@@ -163,7 +167,7 @@ def evaluate_cmd(
     if protocol is not None or learning_curve:
         if protocol not in (None, "paper"):
             raise BakebotError(f"unknown protocol {protocol!r}; the known one is 'paper'")
-        _paper(_corpus_dirs(corpus, "bakebot-2012"), splits, seed, learning_curve, out, as_json)
+        _paper(_corpus_dirs(corpus, "bakebot-2012"), splits, seed, learning_curve, out, as_json, config)
         return
     from bakebot.language.evaluate import evaluate
     from bakebot.recipe import split_sentences
@@ -222,9 +226,8 @@ def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: boo
         typer.echo(json.dumps(res, indent=2))
         return
     f = res["full"]
-    settings = "".join(f", {name} {'+'.join(value) if isinstance(value, tuple) else value}"
-                       for name, value in res["config"].items())
-    typer.echo(f"{k}-fold cross-validation over {res['recipes']} recipes, seed {seed}, full features{settings}")
+    typer.echo(f"{k}-fold cross-validation over {res['recipes']} recipes, seed {seed}, full features"
+               f"{_settings(res['config'])}")
     typer.echo(f"{'sentences right, all folds':36}{f['sentences_right']}/{f['sentences']} "
                f"({f['sentences_right'] / f['sentences']:.1%})")
     typer.echo(f"{'sentence accuracy, mean (std)':36}{f['sentence_accuracy']['mean']:.1%} "
@@ -233,7 +236,16 @@ def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: boo
                f"({f['recipe_accuracy']['std']:.1%})")
 
 
-def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_json: bool) -> None:
+def _settings(config: dict[str, object], lead: str = "") -> str:
+    """The non-default settings of the models trained, for a result's heading: ", ablate numbers"."""
+    if not config:
+        return ""
+    return lead + "".join(f", {name} {'+'.join(v) if isinstance(v, tuple) else v}" for name, v in config.items())
+
+
+def _paper(
+    dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_json: bool, config: dict[str, object]
+) -> None:
     from bakebot.language.protocol import (
         CURVE_METRICS,
         METRICS,
@@ -268,12 +280,13 @@ def _paper(dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_
         else:
             typer.echo(f"wrote {out}/learning_curve.json and the two PNGs beside it")
         return
-    result = paper_protocol(recipes, n_splits=splits, seed=seed, cache=cache, progress=progress)
+    result = paper_protocol(recipes, n_splits=splits, seed=seed, cache=cache, progress=progress, config=config)
     if as_json:
         typer.echo(json.dumps(result, indent=2))
         return
-    typer.echo(f"2012 corpus, {splits} random 45/15 splits, seed {seed}: mean (std); exact sequences, and end "
-               "states as the paper's evaluator compared them")
+    settings = result.pop("config", {})
+    typer.echo(f"2012 corpus, {splits} random 45/15 splits, seed {seed}{_settings(settings, ', full features')}: "
+               "mean (std); exact sequences, and end states as the paper's evaluator compared them")
     typer.echo(f"{'features':10}" + "".join(f"{m.replace('_accuracy', '').replace('_', ' '):>21}" for m in METRICS))
     for fs, f in result.items():
         typer.echo(f"{fs:10}" + "".join(f"{f[m]['mean']:.1%} ({f[m]['std']:.1%})".rjust(21) for m in METRICS))

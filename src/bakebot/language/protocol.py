@@ -140,17 +140,30 @@ def paper_protocol(
     cache: Path | None = None,
     workers: int | None = None,
     progress: Callable[[Job, dict[str, Any]], None] | None = None,
+    config: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """Mean and spread of the scores over ``n_splits`` random 45/15 splits, per feature set."""
+    """Mean and spread of the scores over ``n_splits`` random 45/15 splits, per feature set.
+
+    ``config`` sets :class:`Grounder` parameters (``ablate``, ``l2``, ...) of the ``full``
+    models, to compare settings on the same splits; the ``paper`` baseline stays as the
+    paper's code ran it. With a ``config``, the result records it under ``"config"``."""
+    settings = tuple(sorted((config or {}).items()))
+    search = {fs: PROTOCOL_SEARCH.get(fs, ()) for fs in feature_sets}
+    if settings and "full" in search:
+        search["full"] = tuple(sorted((dict(search["full"]) | dict(settings)).items()))
+        Grounder(feature_set="full", **dict(search["full"]))  # a bad setting fails here, not in a worker
     ids = sorted(r.id for r in recipes)
     parts = splits(ids, n_splits, seed)
     jobs = [
-        Job(fs, s, len(tr), tuple(tr), tuple(te), seed, PROTOCOL_SEARCH.get(fs, ()))
+        Job(fs, s, len(tr), tuple(tr), tuple(te), seed, search[fs])
         for fs in feature_sets
         for s, (tr, te) in enumerate(parts)
     ]
     res = run_jobs(jobs, recipes, cache, workers, progress)
-    return {fs: _summary([res[j.key()] for j in jobs if j.feature_set == fs]) for fs in feature_sets}
+    out: dict[str, Any] = {fs: _summary([res[j.key()] for j in jobs if j.feature_set == fs]) for fs in feature_sets}
+    if settings:
+        out["config"] = dict(settings)
+    return out
 
 
 def cross_validate(
