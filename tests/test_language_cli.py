@@ -276,6 +276,7 @@ def test_the_paper_protocol_takes_settings_for_its_full_models(
     # the paper baseline is the same job with or without the settings; the full model is not
     assert len(list((out / "cache").glob("*.json"))) == 3
     assert "--learning-curve takes none" in fails(capsys, *args, "--learning-curve", "--ablate", "numbers")
+    assert "--learning-curve takes none" in fails(capsys, *args, "--learning-curve", "--margin", "3")
     assert "unknown feature group 'spam'" in fails(capsys, *args, "--ablate", "spam")
 
 

@@ -151,13 +151,16 @@ def evaluate_cmd(
     groups = _ablate(ablate)
     if groups:
         config["ablate"] = groups
-    if config and (folds is None and protocol is None or learning_curve):
+    if config and folds is None and protocol is None:
         raise BakebotError("--l2, --lexical-l2 and --ablate set the full models that --folds or --protocol paper "
-                           "trains; add --folds K or --protocol paper (--learning-curve takes none of them)")
+                           "trains; add --folds K or --protocol paper")
     if margin is not None:
         if not margin > 0:
             raise BakebotError(f"--margin must be > 0; got {margin}")
         config["margin"] = margin
+    if config and learning_curve:
+        raise BakebotError("--learning-curve takes none of --l2, --lexical-l2, --ablate and --margin: "
+                           "it trains the models as bakebot experiments does")
     if segmentation:
         _segmentation(_corpus_dirs(corpus, "bakebot/dev"), as_json)
         return
