@@ -216,8 +216,23 @@ def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
     assert full["sentences"] == sum(len(load_recipe(p).sentences) for p in CORPUS.glob("*.json"))
     assert 0 <= full["sentences_right"] <= full["sentences"]
     assert 0.0 <= full["sentence_accuracy"]["mean"] <= 1.0
+    # every sentence is tested once: the wrong ones of all folds, listed as `evaluate` lists them
+    wrong = full["wrong"]
+    assert wrong and len(wrong) == full["sentences"] - full["sentences_right"]
+    assert wrong == sorted(wrong, key=lambda w: (w["recipe"], w["index"]))
+    for w in wrong:
+        recipe = load_recipe(CORPUS / f"{w['recipe']}.json")
+        assert recipe.sentences[w["index"] - 1].text == w["text"] and w["gold"] != w["predicted"]
+    assert sum(full["errors"].values()) >= len(wrong)  # each wrong sentence got at least one thing wrong
     # a second run is read back from the cache, identical
     assert invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--json") == (code, out)
+    # the text output lists the wrong sentences and what they got wrong only when asked
+    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path)
+    assert "wrong sentences (" not in text and "\n   gold " not in text
+    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--show", "1")
+    assert f"{wrong[0]['recipe']} #{wrong[0]['index']}: {wrong[0]['text']}" in text
+    assert f"wrong sentences ({len(wrong)}) by what they got wrong: " in text
+    assert "more wrong sentences" in text if len(wrong) > 1 else True
 
 
 def test_evaluate_folds_trains_with_the_given_regularisation(tmp_path: Path) -> None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -128,7 +128,11 @@ def evaluate_cmd(
     segmentation: Annotated[bool, typer.Option("--segmentation", help="Score sentence splitting.")] = False,
     out: Annotated[Path, typer.Option(help="Folder for PNG, JSON and the resumable cache.")] = Path("out/evaluate"),
     as_json: Annotated[bool, typer.Option("--json")] = False,
-    show: Annotated[int, typer.Option(help="How many wrong sentences to list.")] = 20,
+    show: Annotated[
+        int | None,
+        typer.Option(min=0, help="How many wrong sentences to list (default 20; with --folds, none unless given, "
+                     "and given, also what the wrong sentences of all folds got wrong)."),
+    ] = None,
     beam: Annotated[
         int | None, typer.Option(min=1, help="Beam width of the sentence search (default: the model's own).")
     ] = None,
@@ -165,7 +169,7 @@ def evaluate_cmd(
         _segmentation(_corpus_dirs(corpus, "bakebot/dev"), as_json)
         return
     if folds is not None:
-        _cross_validate(_corpus_dirs(corpus, "bakebot/train"), folds, seed, out, as_json, config)
+        _cross_validate(_corpus_dirs(corpus, "bakebot/train"), folds, seed, out, as_json, config, show)
         return
     if protocol is not None or learning_curve:
         if protocol not in (None, "paper"):
@@ -186,10 +190,7 @@ def evaluate_cmd(
     if as_json:
         typer.echo(json.dumps(d, indent=2, ensure_ascii=False))
         return
-    for w in sc.wrong[:show]:
-        typer.echo(f"{w.recipe} #{w.index}: {w.text}\n   gold      {w.gold}\n   predicted {w.predicted}  p={w.p:.2f}")
-    if len(sc.wrong) > show:
-        typer.echo(f"... and {len(sc.wrong) - show} more wrong sentences (--show N, or --json for all)")
+    _show_wrong(d["wrong"], 20 if show is None else show)
     typer.echo(f"recipes {sc.recipes}, sentences {sc.sentences}")
     typer.echo(f"sentence accuracy                      {d['sentence_accuracy']:.1%}")
     typer.echo(f"recipe accuracy (end to end)           {d['recipe_accuracy']:.1%}")
@@ -197,9 +198,22 @@ def evaluate_cmd(
     typer.echo(f"coverage (gold / predicted)            {d['coverage']:.1%} / {d['predicted_coverage']:.1%}")
     typer.echo(f"by end state (sentences / recipes)     {d['sentence_accuracy_end_state']:.1%} / "
                f"{d['recipe_accuracy_end_state']:.1%}  (the paper's scoring: the kitchen left as the gold leaves it)")
-    if d["errors"]:
-        typer.echo(f"wrong sentences ({d['sentences_wrong']}) by what they got wrong: "
-                   + ", ".join(f"{k} {n}" for k, n in d["errors"].items()))
+    _show_errors(d["sentences_wrong"], d["errors"])
+
+
+def _show_wrong(wrong: list[dict[str, Any]], show: int) -> None:
+    """The first ``show`` wrong sentences, each with its gold and predicted actions."""
+    for w in wrong[:show]:
+        typer.echo(f"{w['recipe']} #{w['index']}: {w['text']}\n   gold      {w['gold']}\n"
+                   f"   predicted {w['predicted']}  p={w['p']:.2f}")
+    if len(wrong) > show:
+        typer.echo(f"... and {len(wrong) - show} more wrong sentences (--show N, or --json for all)")
+
+
+def _show_errors(n_wrong: int, errors: dict[str, int]) -> None:
+    if errors:
+        typer.echo(f"wrong sentences ({n_wrong}) by what they got wrong: "
+                   + ", ".join(f"{k} {n}" for k, n in errors.items()))
 
 
 def _segmentation(dirs: list[Path], as_json: bool) -> None:
@@ -215,7 +229,9 @@ def _segmentation(dirs: list[Path], as_json: bool) -> None:
     )
 
 
-def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: bool, config: dict[str, object]) -> None:
+def _cross_validate(
+    dirs: list[Path], k: int, seed: int, out: Path, as_json: bool, config: dict[str, object], show: int | None
+) -> None:
     from bakebot.language.protocol import cross_validate
 
     recipes = _load(dirs)
@@ -229,6 +245,8 @@ def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: boo
         typer.echo(json.dumps(res, indent=2))
         return
     f = res["full"]
+    if show:
+        _show_wrong(f["wrong"], show)
     typer.echo(f"{k}-fold cross-validation over {res['recipes']} recipes, seed {seed}, full features"
                f"{_settings(res['config'])}")
     typer.echo(f"{'sentences right, all folds':36}{f['sentences_right']}/{f['sentences']} "
@@ -237,6 +255,8 @@ def _cross_validate(dirs: list[Path], k: int, seed: int, out: Path, as_json: boo
                f"({f['sentence_accuracy']['std']:.1%})")
     typer.echo(f"{'recipe accuracy, gold sentences':36}{f['recipe_accuracy']['mean']:.1%} "
                f"({f['recipe_accuracy']['std']:.1%})")
+    if show is not None:
+        _show_errors(len(f["wrong"]), f["errors"])
 
 
 def _settings(config: dict[str, object], lead: str = "") -> str:

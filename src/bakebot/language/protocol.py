@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -87,8 +88,10 @@ def _run(job: Job) -> dict[str, Any]:
     model.fit([_RECIPES[i] for i in job.train])
     # The 2012 corpus has no instruction text of its own: recipes are scored on its sentences.
     sc = evaluate(model, [_RECIPES[i] for i in job.test], splitter=None)
-    scores = {k: v for k, v in sc.as_dict(wrong=False).items() if k in METRICS}
-    return scores | {"sentences": sc.sentences, "sentences_right": sc.sentence_correct}
+    d = sc.as_dict()
+    scores = {k: v for k, v in d.items() if k in METRICS}
+    return scores | {"sentences": sc.sentences, "sentences_right": sc.sentence_correct, "errors": d["errors"],
+                     "wrong": d["wrong"]}
 
 
 def run_jobs(
@@ -176,8 +179,9 @@ def cross_validate(
     progress: Callable[[Job, dict[str, Any]], None] | None = None,
     config: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """``k``-fold cross-validation over recipes: mean and spread over the folds, and the
-    share of all sentences right (each sentence scored once, on its gold sentence boundaries).
+    """``k``-fold cross-validation over recipes: mean and spread over the folds, the share
+    of all sentences right (each sentence scored once, on its gold sentence boundaries), and
+    the wrong sentences of all folds with what they got wrong (as ``evaluate`` lists them).
 
     ``config`` sets :class:`Grounder` parameters (``l2``, ``lexical_l2``, ``beam_width``, ...)
     for every fold's model, to compare settings on the same folds."""
@@ -196,7 +200,12 @@ def cross_validate(
     for fs in feature_sets:
         values = [res[j.key()] for j in jobs if j.feature_set == fs]
         total = {n: sum(v[n] for v in values) for n in ("sentences", "sentences_right")}
-        out[fs] = _summary(values) | total
+        errors: Counter[str] = Counter()
+        for v in values:
+            errors.update(v["errors"])
+        # every sentence of the corpus is tested once: the wrong ones of all folds, in corpus order
+        wrong = sorted((w for v in values for w in v["wrong"]), key=lambda w: (w["recipe"], w["index"]))
+        out[fs] = _summary(values) | total | {"errors": dict(errors.most_common()), "wrong": wrong}
     return out
 
 
