@@ -135,6 +135,15 @@ def _summary(values: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
     }
 
 
+def _checked(config: Mapping[str, Any] | None, feature_sets: Sequence[str]) -> tuple[tuple[str, Any], ...]:
+    """``config`` as a job's settings (sorted pairs), checked by building each feature set's
+    model with them: a bad setting fails here, not in a worker."""
+    settings = tuple(sorted((config or {}).items()))
+    for fs in feature_sets:
+        Grounder(feature_set=fs, **dict(settings))
+    return settings
+
+
 def paper_protocol(
     recipes: Sequence[CorpusRecipe],
     n_splits: int = 20,
@@ -150,11 +159,10 @@ def paper_protocol(
     ``config`` sets :class:`Grounder` parameters (``ablate``, ``l2``, ...) of the ``full``
     models, to compare settings on the same splits; the ``paper`` baseline stays as the
     paper's code ran it. With a ``config``, the result records it under ``"config"``."""
-    settings = tuple(sorted((config or {}).items()))
+    settings = _checked(config, [fs for fs in feature_sets if fs == "full"])
     search = {fs: PROTOCOL_SEARCH.get(fs, ()) for fs in feature_sets}
     if settings and "full" in search:
         search["full"] = tuple(sorted((dict(search["full"]) | dict(settings)).items()))
-        Grounder(feature_set="full", **dict(search["full"]))  # a bad setting fails here, not in a worker
     ids = sorted(r.id for r in recipes)
     parts = splits(ids, n_splits, seed)
     jobs = [
@@ -185,9 +193,7 @@ def cross_validate(
 
     ``config`` sets :class:`Grounder` parameters (``l2``, ``lexical_l2``, ``beam_width``, ...)
     for every fold's model, to compare settings on the same folds."""
-    settings = tuple(sorted((config or {}).items()))
-    for fs in feature_sets:
-        Grounder(feature_set=fs, **dict(settings))  # a bad setting fails here, not in a worker
+    settings = _checked(config, feature_sets)
     ids = sorted(r.id for r in recipes)
     parts = folds(ids, k, seed)
     jobs = [
@@ -200,9 +206,7 @@ def cross_validate(
     for fs in feature_sets:
         values = [res[j.key()] for j in jobs if j.feature_set == fs]
         total = {n: sum(v[n] for v in values) for n in ("sentences", "sentences_right")}
-        errors: Counter[str] = Counter()
-        for v in values:
-            errors.update(v["errors"])
+        errors = sum((Counter(v["errors"]) for v in values), Counter[str]())
         # every sentence of the corpus is tested once: the wrong ones of all folds, in corpus order
         wrong = sorted((w for v in values for w in v["wrong"]), key=lambda w: (w["recipe"], w["index"]))
         out[fs] = _summary(values) | total | {"errors": dict(errors.most_common()), "wrong": wrong}
