@@ -151,6 +151,8 @@ def test_evaluate_prints_the_scores_as_json(trained: Path) -> None:
     assert out["sentences_wrong"] == len(out["wrong"])
     # every wrong sentence counts under at least one difference
     assert sum(out["errors"].values()) >= out["sentences_wrong"]
+    # and is a search error (the gold scores higher than the prediction) or the model's
+    assert out["search_errors"] == sum(w["search_error"] for w in out["wrong"]) <= out["sentences_wrong"]
 
 
 def test_evaluate_as_text(trained: Path) -> None:
@@ -224,6 +226,7 @@ def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
         recipe = load_recipe(CORPUS / f"{w['recipe']}.json")
         assert recipe.sentences[w["index"] - 1].text == w["text"] and w["gold"] != w["predicted"]
     assert sum(full["errors"].values()) >= len(wrong)  # each wrong sentence got at least one thing wrong
+    assert full["search_errors"] == sum(w["search_error"] for w in wrong)
     # a second run is read back from the cache, identical
     assert invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--json") == (code, out)
     # the text output lists the wrong sentences and what they got wrong only when asked
@@ -232,6 +235,7 @@ def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
     code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--show", "1")
     assert f"{wrong[0]['recipe']} #{wrong[0]['index']}: {wrong[0]['text']}" in text
     assert f"wrong sentences ({len(wrong)}) by what they got wrong: " in text
+    assert f"search errors: {full['search_errors']} of the {len(wrong)} " in text
     assert "more wrong sentences" in text if len(wrong) > 1 else True
 
 
@@ -303,3 +307,74 @@ def test_evaluate_refuses_regularisation_it_cannot_use(tmp_path: Path, capsys: p
 
 def test_evaluate_with_one_fold_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert "at least 2 folds" in fails(capsys, "evaluate", "--folds", "1", "--corpus", CORPUS, "--out", tmp_path)
+
+
+@pytest.fixture(scope="module")
+def weak(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A model trained on one fixture recipe: it gets some of the others' sentences wrong."""
+    folder = tmp_path_factory.mktemp("one")
+    (folder / "fork-cookies.json").write_bytes((CORPUS / "fork-cookies.json").read_bytes())
+    out = folder.parent / "weak.json"
+    assert invoke("train", "--corpus", folder, "-o", out)[0] == 0
+    return out
+
+
+@pytest.mark.parametrize("which", ["trained", "weak"])
+def test_explain_sets_the_chosen_actions_against_the_gold_or_the_runner_up(
+    which: str, request: pytest.FixtureRequest
+) -> None:
+    from bakebot.language.model import lenient_states
+
+    model = request.getfixturevalue(which)
+    grounder = Grounder.load(model)
+    seen = set()
+    for path in sorted(CORPUS.glob("*.json")):
+        recipe = load_recipe(path)
+        ings = [(i.id, i.text) for i in recipe.ingredients]
+        for n, (start, ok) in enumerate(lenient_states(recipe), 1):
+            code, text = invoke("explain", path, "--sentence", n, "--model", model, "--json")
+            assert code == 0, text
+            e = json.loads(text)
+            # the chosen actions are those `evaluate` predicts, from the gold start state
+            best = grounder.predict_sentence(recipe.sentences[n - 1].text, ings, start, recipe.space)[0]
+            assert e["chosen"]["actions"] == [str(a) for a in best.actions] and e["chosen"]["rank"] == 1
+            gold = [str(a) for a in recipe.gold(n - 1)]
+            if ok and gold != e["chosen"]["actions"]:
+                assert e["other_is"] == "gold" and e["other"]["actions"] == gold
+            elif e["other"] is not None:
+                assert e["other_is"] == "runner-up" and e["other"]["rank"] == 2
+            seen.add(e["other_is"])
+            if e["other"] is None:
+                continue
+            # the features' effects add up to the difference of the two scores
+            assert len(e["features"]) == e["features_total"]
+            gap = e["chosen"]["score"] - e["other"]["score"]
+            assert sum(f["effect"] for f in e["features"]) == pytest.approx(gap, abs=1e-4)
+            assert all(f["effect"] == pytest.approx(f["weight"] * (f["chosen"] - f["other"]), abs=1e-5)
+                       for f in e["features"])
+            assert gap >= -1e-6 or e["search_error"]
+    # the model trained on these recipes gets all their sentences right; the weak one does not
+    assert seen == ({"runner-up"} if which == "trained" else {"gold", "runner-up"})
+
+
+def test_explain_as_text_and_on_a_recipe_without_gold(trained: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = CORPUS / "fork-cookies.json"
+    code, text = invoke("explain", path, "-s", "2", "--model", trained, "--top", "3")
+    assert code == 0
+    lines = text.splitlines()
+    assert lines[0].startswith(f"{path} #2: ") and lines[1].startswith("chosen ")
+    assert sum(", chosen " in line for line in lines) == 3 and "in all:" in lines[-1]
+    # a plain recipe: its later sentences from the state the model's own actions leave
+    code, text = invoke("explain", BUNDLED, "-s", "3", "--model", trained, "--json")
+    assert code == 0
+    e = json.loads(text)
+    assert e["other_is"] == "runner-up" and not e["search_error"]
+    assert e["text"] == load_recipe_text_sentence(BUNDLED, 3)
+    msg = fails(capsys, "explain", path, "-s", "99", "--model", trained)
+    assert str(path) in msg and "no sentence 99" in msg
+
+
+def load_recipe_text_sentence(path: Path, n: int) -> str:
+    from bakebot.recipe import read_recipe
+
+    return read_recipe(path).sentences[n - 1]

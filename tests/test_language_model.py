@@ -370,6 +370,34 @@ def test_evaluate_counts_sentences_and_recipes_right_by_end_state(
     assert d["recipe_accuracy_end_state"] == round(sc.recipe_correct_end_state / sc.recipes, 4)
 
 
+def test_evaluate_tells_a_search_error_from_a_model_error() -> None:
+    from bakebot.corpus import recipe_from_dict
+
+    r = recipe_from_dict({"id": "one", "title": "One", "ingredients": [{"id": "flour", "text": "1 cup flour"}],
+                          "sentences": [{"text": "Add the flour.", "actions": ["pour(flour)"]}]})
+    # weights under which the gold scores best (0.5 + 3), but a greedy search one step deep
+    # keeps only the best first step, human() (1.0), and stops it at 1 - 3
+    model = Grounder(beam_width=1, depth=1, max_depth=1)
+    model.weights_ = {"human|bias": 1.0, "pour|bias": 0.5, "stop|prev=pour": 3.0, "stop|prev=human": -3.0}
+    model.space_ = r.space
+    start = KitchenState.initial(["flour"])
+    assert model.score_sequence("Add the flour.", _ings(r), start, [pour("flour")]) == 3.5
+    sc = evaluate(model, [r], splitter=None)
+    assert (sc.sentence_correct, sc.search_errors) == (0, 1)
+    assert sc.wrong[0].search_error and sc.as_dict()["search_errors"] == 1
+    # a wider beam reaches the gold
+    model.beam_width = 5
+    sc = evaluate(model, [r], splitter=None)
+    assert (sc.sentence_correct, sc.search_errors) == (1, 0)
+    # weights that prefer another sequence to the gold: the model's error, not the search's
+    model.weights_["stop|prev=pour"] = -3.0
+    sc = evaluate(model, [r], splitter=None)
+    assert (sc.sentence_correct, sc.search_errors) == (0, 0) and not sc.wrong[0].search_error
+    # a sequence the kitchen does not allow has no score
+    with pytest.raises(BakebotError):
+        model.score_sequence("Add the flour.", _ings(r), start, [mix()])
+
+
 def test_bench_reports_parse_times_and_their_growth(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:
     from bakebot.language.bench import bench
 

@@ -21,6 +21,7 @@ def register(app: typer.Typer) -> None:
     app.command("train")(train_cmd)
     app.command("parse")(parse_cmd)
     app.command("evaluate")(evaluate_cmd)
+    app.command("explain")(explain_cmd)
     app.command("bench")(bench_cmd)
 
 
@@ -113,6 +114,26 @@ def parse_cmd(
         typer.echo(f"{n:>3}. {s.text}\n     -> {format_actions(s.actions)}   p={s.p or 0.0:.2f}{mark}")
 
 
+def explain_cmd(
+    recipe: Annotated[Path, typer.Argument(help="A recipe: corpus file, text or saved web page.")],
+    sentence: Annotated[int, typer.Option("--sentence", "-s", help="The sentence's number, from 1.")],
+    model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
+    top: Annotated[int, typer.Option(min=1, help="How many features to list.")] = 15,
+    as_json: Annotated[bool, typer.Option("--json")] = False,
+) -> None:
+    """Why the model chose a sentence's actions: the features that set them apart from the
+    gold (a labelled corpus file, from the gold start state) or from the runner-up."""
+    from bakebot.language.explain import describe, explain_sentence
+    from bakebot.recipe import read_recipe
+
+    e = explain_sentence(load_model(model), read_recipe(recipe), sentence)
+    if as_json:
+        typer.echo(json.dumps(e.as_dict(), indent=2, ensure_ascii=False))
+        return
+    for line in describe(e, top):
+        typer.echo(line)
+
+
 def evaluate_cmd(
     corpus: Corpus = None,
     model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
@@ -198,7 +219,7 @@ def evaluate_cmd(
     typer.echo(f"coverage (gold / predicted)            {d['coverage']:.1%} / {d['predicted_coverage']:.1%}")
     typer.echo(f"by end state (sentences / recipes)     {d['sentence_accuracy_end_state']:.1%} / "
                f"{d['recipe_accuracy_end_state']:.1%}  (the paper's scoring: the kitchen left as the gold leaves it)")
-    _show_errors(d["sentences_wrong"], d["errors"])
+    _show_errors(d["sentences_wrong"], d["errors"], d["search_errors"])
 
 
 def _show_wrong(wrong: list[dict[str, Any]], show: int) -> None:
@@ -210,10 +231,12 @@ def _show_wrong(wrong: list[dict[str, Any]], show: int) -> None:
         typer.echo(f"... and {len(wrong) - show} more wrong sentences (--show N, or --json for all)")
 
 
-def _show_errors(n_wrong: int, errors: dict[str, int]) -> None:
+def _show_errors(n_wrong: int, errors: dict[str, int], search_errors: int) -> None:
     if errors:
         typer.echo(f"wrong sentences ({n_wrong}) by what they got wrong: "
                    + ", ".join(f"{k} {n}" for k, n in errors.items()))
+        typer.echo(f"search errors: {search_errors} of the {n_wrong} (the model scores the gold higher than what "
+                   "the search found; the rest are the model's errors)")
 
 
 def _segmentation(dirs: list[Path], as_json: bool) -> None:
@@ -256,7 +279,7 @@ def _cross_validate(
     typer.echo(f"{'recipe accuracy, gold sentences':36}{f['recipe_accuracy']['mean']:.1%} "
                f"({f['recipe_accuracy']['std']:.1%})")
     if show is not None:
-        _show_errors(len(f["wrong"]), f["errors"])
+        _show_errors(len(f["wrong"]), f["errors"], f["search_errors"])
 
 
 def _settings(config: dict[str, object], lead: str = "") -> str:

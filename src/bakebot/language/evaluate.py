@@ -25,7 +25,7 @@ from typing import Any
 
 from bakebot.corpus import CorpusRecipe
 from bakebot.kitchen import Action, Kind, KitchenState, format_actions
-from bakebot.language.model import Grounder
+from bakebot.language.model import Grounder, search_missed
 
 Splitter = Callable[[str], list[str]]
 
@@ -69,6 +69,7 @@ class WrongSentence:
     gold: str
     predicted: str
     p: float
+    search_error: bool = False  # the model scores the gold higher: the search did not reach it
 
 
 @dataclass
@@ -83,6 +84,7 @@ class Scores:
     sentence_correct_end_state: int = 0
     recipe_correct_end_state: int = 0
     gold_unsupported: int = 0
+    search_errors: int = 0
     predicted_unsupported: int = 0
     wrong: list[WrongSentence] = field(default_factory=list)
     errors: Counter[str] = field(default_factory=Counter)
@@ -105,6 +107,7 @@ class Scores:
             "sentences": self.sentences,
             "recipes": self.recipes,
             "sentences_wrong": len(self.wrong),
+            "search_errors": self.search_errors,
             "errors": dict(self.errors.most_common()),
         }
         if wrong:
@@ -127,7 +130,7 @@ def evaluate(
         ings = [(i.id, i.text) for i in r.ingredients]
         space = r.space
         states = r.start_states(strict=False)
-        for i, (start, _ok) in enumerate(states[:-1]):
+        for i, (start, ok) in enumerate(states[:-1]):
             gold = r.gold(i)
             best = model.predict_sentence(r.sentences[i].text, ings, start, space)[0]
             sc.sentence_correct_end_state += end_state(best.state) == end_state(states[i + 1][0])
@@ -137,8 +140,12 @@ def evaluate(
             if best.actions == gold:
                 sc.sentence_correct += 1
             else:
+                # a model error, or a search error: the gold scores higher than what the search found
+                missed = ok and search_missed(model.score_sequence(r.sentences[i].text, ings, start, gold, space),
+                                              best.score)
+                sc.search_errors += missed
                 sc.wrong.append(WrongSentence(r.id, i + 1, r.sentences[i].text, format_actions(gold),
-                                              format_actions(best.actions), round(best.p, 3)))
+                                              format_actions(best.actions), round(best.p, 3), missed))
                 sc.errors.update(differences(gold, best.actions))
             sc.sentence_correct_no_numbers += _strip_numbers(best.actions) == _strip_numbers(gold)
         gold_flat = tuple(a for acts in r.gold_sequence() for a in acts)

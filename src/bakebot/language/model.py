@@ -28,7 +28,7 @@ from bakebot import __version__
 from bakebot.corpus import CorpusRecipe
 from bakebot.errors import ModelError, PreconditionError
 from bakebot.files import write_text_atomic
-from bakebot.kitchen import EXTENDED, Action, ActionSpace, KitchenState, apply
+from bakebot.kitchen import EXTENDED, Action, ActionSpace, KitchenState, apply, run
 from bakebot.kitchen.state import SPACES, transition
 from bakebot.language.features import FEATURE_GROUPS, FEATURE_SETS, SentenceFeatures, SeqContext, in_groups
 from bakebot.language.mentions import IngredientWords, ingredient_words
@@ -64,6 +64,12 @@ def sequence_features(
         state = transition(state, a, space)
     out += sf.stop_features(state, ctx)
     return out
+
+
+def search_missed(gold_score: float, found_score: float) -> bool:
+    """Whether a search error, not the model, got a sentence wrong: the gold scores above the
+    sequence the search found (beyond the rounding of sums taken in another order)."""
+    return gold_score > found_score + 1e-6
 
 
 def recipe_words(ingredients: Iterable[tuple[str, str]]) -> list[IngredientWords]:
@@ -265,6 +271,23 @@ class Grounder:
         return search_sentence(
             sf, state, space, ScoreCache(sf, self.weights_), self.beam_width, self.depth_for(state), self.margin
         )
+
+    def score_sequence(
+        self,
+        text: str,
+        ingredients: Sequence[tuple[str, str]],
+        state: KitchenState,
+        actions: Sequence[Action],
+        space: ActionSpace | None = None,
+    ) -> float:
+        """The model's score of one action sequence for a sentence from ``state``: the score
+        the search ranks it by (raises :class:`~bakebot.errors.PreconditionError` if the
+        sequence is not allowed from ``state``)."""
+        self._check_fitted()
+        space = space or self.space_
+        run(state, actions, space)
+        sf = self.sentence_features(text, recipe_words(ingredients))
+        return sum(self.weights_.get(f, 0.0) for f in sequence_features(sf, state, actions, space))
 
     def predict(
         self, sentences: Sequence[str], ingredients: Sequence[tuple[str, str]], space: ActionSpace | None = None

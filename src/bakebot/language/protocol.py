@@ -91,7 +91,7 @@ def _run(job: Job) -> dict[str, Any]:
     d = sc.as_dict()
     scores = {k: v for k, v in d.items() if k in METRICS}
     return scores | {"sentences": sc.sentences, "sentences_right": sc.sentence_correct, "errors": d["errors"],
-                     "wrong": d["wrong"]}
+                     "wrong": d["wrong"], "search_errors": sc.search_errors}
 
 
 def run_jobs(
@@ -205,7 +205,7 @@ def cross_validate(
     out: dict[str, Any] = {"folds": k, "seed": seed, "recipes": len(ids), "config": dict(settings)}
     for fs in feature_sets:
         values = [res[j.key()] for j in jobs if j.feature_set == fs]
-        total = {n: sum(v[n] for v in values) for n in ("sentences", "sentences_right")}
+        total = {n: sum(v[n] for v in values) for n in ("sentences", "sentences_right", "search_errors")}
         errors = sum((Counter(v["errors"]) for v in values), Counter[str]())
         # every sentence of the corpus is tested once: the wrong ones of all folds, in corpus order
         wrong = sorted((w for v in values for w in v["wrong"]), key=lambda w: (w["recipe"], w["index"]))
