@@ -118,6 +118,9 @@ def test_quick_run_on_the_real_corpus(corpus_root: Path, tmp_path: Path) -> None
     paper_row = next(line for line in md.splitlines() if line.startswith("| the paper | "))
     assert header.split(" | ")[3] == "sentence, end state"
     assert paper_row.split(" | ")[3] == "49.0%"
+    proto = data["paper_protocol"]
+    assert (f"Search errors, summed over the {data['settings']['splits']} splits: paper "
+            f"{proto['paper']['search_errors']} of {proto['paper']['sentences_wrong']} wrong sentences") in md
     assert data["coverage"]["bakebot-2012"]["paper_definition"]["sentences"] == data["corpora"]["bakebot-2012"][
         "sentences"]
     assert data["trials"]["recovery"]["paper"]["runs"] == 5

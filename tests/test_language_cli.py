@@ -289,6 +289,13 @@ def test_the_paper_protocol_takes_settings_for_its_full_models(
     code, text = invoke(*args, "--ablate", "numbers", "--json")
     data = json.loads(text)
     assert data["config"] == {"ablate": ["numbers"]} and set(data) == {"paper", "full", "config"}
+    # the wrong sentences of the splits, and how many the search (not the model) got wrong
+    for fs in ("paper", "full"):
+        assert 0 <= data[fs]["search_errors"] <= data[fs]["sentences_wrong"]
+    errors = ", ".join(f"{fs} {data[fs]['search_errors']} of {data[fs]['sentences_wrong']} wrong sentences"
+                       for fs in ("paper", "full"))
+    code, text = invoke(*args, "--ablate", "numbers")
+    assert f"search errors, all 1 splits: {errors} (a search error: " in text
     assert len(list((out / "cache").glob("*.json"))) == 2  # the second run read both jobs back
     code, text = invoke(*args, "--json")
     assert set(json.loads(text)) == {"paper", "full"}  # the shape when no setting is given

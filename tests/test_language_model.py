@@ -430,7 +430,7 @@ def test_the_paper_protocol_searches_the_paper_features_as_the_papers_code(monke
     assert all(j.config == () for j in jobs if j.feature_set == "full")
     assert len(jobs) == 4
     assert out["paper"]["recipe_accuracy_end_state"] == {"mean": 0.5, "std": 0.0}
-    assert "config" not in out
+    assert "config" not in out and "search_errors" not in out["paper"]  # the jobs' results hold none
     # settings go to the full models only; the paper baseline runs as before
     jobs.clear()
     out = protocol.paper_protocol(recipes, n_splits=2, config={"ablate": ("numbers",), "l2": 2.0})  # type: ignore[arg-type]
@@ -441,6 +441,13 @@ def test_the_paper_protocol_searches_the_paper_features_as_the_papers_code(monke
     with pytest.raises(ModelError, match="unknown feature group"):
         protocol.paper_protocol(recipes, n_splits=2, config={"ablate": ("spam",)})  # type: ignore[arg-type]
     assert not jobs  # refused before any model is trained
+    # where the jobs' results hold them, the wrong sentences and search errors are summed over the splits
+    monkeypatch.setattr(protocol, "run_jobs", lambda todo, *args: {
+        j.key(): {m: 0.5 for m in protocol.METRICS} | {"wrong": [{}] * (3 + j.split), "search_errors": j.split}
+        for j in todo})
+    out = protocol.paper_protocol(recipes, n_splits=2)  # type: ignore[arg-type]
+    assert (out["full"]["sentences_wrong"], out["full"]["search_errors"]) == (3 + 4, 0 + 1)
+    assert protocol.search_errors_text(out).startswith("paper 1 of 7 wrong sentences, full 1 of 7 wrong sentences")
 
 
 # -- ablation -----------------------------------------------------------------------------

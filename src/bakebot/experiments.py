@@ -32,6 +32,7 @@ from bakebot.errors import BakebotError
 from bakebot.files import write_text_atomic
 from bakebot.kitchen import Kind
 from bakebot.language.protocol import CURVE_METRICS as PAPER_CURVES
+from bakebot.language.protocol import search_errors_text
 
 CURVE_SIZES = (1, 5, 10, 15, 20, 25, 30, 35, 40, 45)
 QUICK_CURVE_SIZES = (1, 10, 45)
@@ -375,6 +376,10 @@ def render_markdown(res: dict[str, Any]) -> str:
     add("")
     add(f"{PAPER_FIGURES_NOTE} " + _accuracy_sentence(proto, paper))
     add("")
+    if all("search_errors" in f for f in proto.values()):
+        add(f"Search errors, summed over the {st['splits']} splits: {search_errors_text(proto)}. The rest of the "
+            "wrong sentences are the model's: it scores its own answer above the gold.")
+        add("")
 
     # 2. learning curves
     curve = res["learning_curve"]

@@ -135,6 +135,22 @@ def _summary(values: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
     }
 
 
+def _search_errors(values: list[dict[str, Any]]) -> dict[str, int]:
+    """The wrong sentences of all the jobs and how many of them are search errors (the gold
+    scored above what the search found); nothing when a job's result does not hold them."""
+    if not all("search_errors" in v and "wrong" in v for v in values):
+        return {}
+    return {"sentences_wrong": sum(len(v["wrong"]) for v in values),
+            "search_errors": sum(v["search_errors"] for v in values)}
+
+
+def search_errors_text(result: Mapping[str, Any]) -> str:
+    """The search errors of each feature set of a protocol's result, as one line of text."""
+    return ", ".join(f"{fs} {f['search_errors']} of {f['sentences_wrong']} wrong sentences"
+                     for fs, f in result.items() if isinstance(f, dict) and "search_errors" in f) + (
+        " (a search error: the model scores the gold above what the search found)")
+
+
 def _checked(config: Mapping[str, Any] | None, feature_sets: Sequence[str]) -> tuple[tuple[str, Any], ...]:
     """``config`` as a job's settings (sorted pairs), checked by building each feature set's
     model with them: a bad setting fails here, not in a worker."""
@@ -171,7 +187,10 @@ def paper_protocol(
         for s, (tr, te) in enumerate(parts)
     ]
     res = run_jobs(jobs, recipes, cache, workers, progress)
-    out: dict[str, Any] = {fs: _summary([res[j.key()] for j in jobs if j.feature_set == fs]) for fs in feature_sets}
+    out: dict[str, Any] = {}
+    for fs in feature_sets:
+        values = [res[j.key()] for j in jobs if j.feature_set == fs]
+        out[fs] = _summary(values) | _search_errors(values)
     if settings:
         out["config"] = dict(settings)
     return out
@@ -205,7 +224,7 @@ def cross_validate(
     out: dict[str, Any] = {"folds": k, "seed": seed, "recipes": len(ids), "config": dict(settings)}
     for fs in feature_sets:
         values = [res[j.key()] for j in jobs if j.feature_set == fs]
-        total = {n: sum(v[n] for v in values) for n in ("sentences", "sentences_right", "search_errors")}
+        total = {n: sum(v[n] for v in values) for n in ("sentences", "sentences_right")} | _search_errors(values)
         errors = sum((Counter(v["errors"]) for v in values), Counter[str]())
         # every sentence of the corpus is tested once: the wrong ones of all folds, in corpus order
         wrong = sorted((w for v in values for w in v["wrong"]), key=lambda w: (w["recipe"], w["index"]))
