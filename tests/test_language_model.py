@@ -13,7 +13,7 @@ from bakebot.kitchen import EXTENDED, PAPER_2012, Kind, KitchenState, bake, huma
 from bakebot.language import Grounder, code_hash, data_hash, load_model
 from bakebot.language.evaluate import differences, end_state, evaluate
 from bakebot.language.features import FEATURE_GROUPS, in_groups
-from bakebot.language.model import lenient_states
+from bakebot.language.model import lenient_states, recipe_words
 from bakebot.language.protocol import folds
 
 FIXTURES = Path(__file__).parent / "fixtures" / "language"
@@ -381,7 +381,8 @@ def test_evaluate_tells_a_search_error_from_a_model_error() -> None:
     model.weights_ = {"human|bias": 1.0, "pour|bias": 0.5, "stop|prev=pour": 3.0, "stop|prev=human": -3.0}
     model.space_ = r.space
     start = KitchenState.initial(["flour"])
-    assert model.score_sequence("Add the flour.", _ings(r), start, [pour("flour")]) == 3.5
+    sf = model.sentence_features("Add the flour.", recipe_words(_ings(r)))
+    assert model.score(sf, start, [pour("flour")]) == 3.5
     sc = evaluate(model, [r], splitter=None)
     assert (sc.sentence_correct, sc.search_errors) == (0, 1)
     assert sc.wrong[0].search_error and sc.as_dict()["search_errors"] == 1
@@ -395,7 +396,7 @@ def test_evaluate_tells_a_search_error_from_a_model_error() -> None:
     assert (sc.sentence_correct, sc.search_errors) == (0, 0) and not sc.wrong[0].search_error
     # a sequence the kitchen does not allow has no score
     with pytest.raises(BakebotError):
-        model.score_sequence("Add the flour.", _ings(r), start, [mix()])
+        model.score(sf, start, [mix()])
 
 
 def test_bench_reports_parse_times_and_their_growth(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:

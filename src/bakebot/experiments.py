@@ -376,9 +376,9 @@ def render_markdown(res: dict[str, Any]) -> str:
     add("")
     add(f"{PAPER_FIGURES_NOTE} " + _accuracy_sentence(proto, paper))
     add("")
-    if all("search_errors" in f for f in proto.values()):
-        add(f"Search errors, summed over the {st['splits']} splits: {search_errors_text(proto)}. The rest of the "
-            "wrong sentences are the model's: it scores its own answer above the gold.")
+    if missed := search_errors_text(proto):
+        add(f"Search errors, summed over the {st['splits']} splits: {missed}. The rest of the wrong sentences "
+            "are the model's: it scores its own answer above the gold.")
         add("")
 
     # 2. learning curves

@@ -340,8 +340,8 @@ def _paper(
         typer.echo(f"{fs:10}" + "".join(f"{f[m]['mean']:.1%} ({f[m]['std']:.1%})".rjust(21) for m in METRICS))
     paper = [f"{PAPER_FIGURES[m]:.1%}" if m in PAPER_FIGURES else "" for m in METRICS]
     typer.echo(f"{'the paper':10}" + "".join(f"{c:>21}" for c in paper))
-    if all("search_errors" in f for f in result.values()):
-        typer.echo(f"search errors, all {splits} splits: " + search_errors_text(result))
+    if errors := search_errors_text(result):
+        typer.echo(f"search errors, all {splits} splits: {errors}")
 
 
 def bench_cmd(

@@ -25,7 +25,7 @@ from typing import Any
 
 from bakebot.corpus import CorpusRecipe
 from bakebot.kitchen import Action, Kind, KitchenState, format_actions
-from bakebot.language.model import Grounder, search_missed
+from bakebot.language.model import Grounder, recipe_words, search_missed
 
 Splitter = Callable[[str], list[str]]
 
@@ -128,11 +128,13 @@ def evaluate(
             continue
         sc.recipes += 1
         ings = [(i.id, i.text) for i in r.ingredients]
+        words = recipe_words(ings)
         space = r.space
         states = r.start_states(strict=False)
         for i, (start, ok) in enumerate(states[:-1]):
             gold = r.gold(i)
-            best = model.predict_sentence(r.sentences[i].text, ings, start, space)[0]
+            sf = model.sentence_features(r.sentences[i].text, words)
+            best = model.search(sf, start, space)[0]
             sc.sentence_correct_end_state += end_state(best.state) == end_state(states[i + 1][0])
             sc.sentences += 1
             sc.gold_unsupported += any(a.kind is Kind.HUMAN for a in gold)
@@ -141,8 +143,7 @@ def evaluate(
                 sc.sentence_correct += 1
             else:
                 # a model error, or a search error: the gold scores higher than what the search found
-                missed = ok and search_missed(model.score_sequence(r.sentences[i].text, ings, start, gold, space),
-                                              best.score)
+                missed = ok and search_missed(model.score(sf, start, gold, space), best.score)
                 sc.search_errors += missed
                 sc.wrong.append(WrongSentence(r.id, i + 1, r.sentences[i].text, format_actions(gold),
                                               format_actions(best.actions), round(best.p, 3), missed))

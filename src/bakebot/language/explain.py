@@ -107,16 +107,15 @@ def explain_sentence(model: Grounder, recipe: Recipe, number: int) -> Explanatio
     else:
         start = model.predict(sentences[: number - 1], ingredients, space).state
     text = sentences[number - 1]
-    cands = model.predict_sentence(text, ingredients, start, space)
     sf = model.sentence_features(text, recipe_words(ingredients))
+    cands = model.search(sf, start, space)
 
     def features(acts: tuple[Action, ...]) -> Counter[str]:
         return Counter(sequence_features(sf, start, acts, space))
 
     def scored(acts: tuple[Action, ...], feats: Counter[str]) -> Scored:
         rank = next((n for n, c in enumerate(cands, 1) if c.actions == acts), None)
-        return Scored(acts, sum(model.weights_.get(f, 0.0) * k for f, k in feats.items()),
-                      None if rank is None else cands[rank - 1].p, rank)
+        return Scored(acts, model.score_features(feats.elements()), None if rank is None else cands[rank - 1].p, rank)
 
     best = cands[0].actions
     if gold is not None and gold != best:

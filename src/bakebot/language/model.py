@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import itertools
 import json
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -265,29 +266,30 @@ class Grounder:
         self, text: str, ingredients: Sequence[tuple[str, str]], state: KitchenState, space: ActionSpace | None = None
     ) -> list[Candidate]:
         """Candidate action sequences for one sentence from ``state``, best first."""
+        return self.search(self.sentence_features(text, recipe_words(ingredients)), state, space)
+
+    def search(self, sf: SentenceFeatures, state: KitchenState, space: ActionSpace | None = None) -> list[Candidate]:
+        """:meth:`predict_sentence` for a sentence already analysed (``sentence_features``)."""
         self._check_fitted()
         space = space or self.space_
-        sf = self.sentence_features(text, recipe_words(ingredients))
         return search_sentence(
             sf, state, space, ScoreCache(sf, self.weights_), self.beam_width, self.depth_for(state), self.margin
         )
 
-    def score_sequence(
-        self,
-        text: str,
-        ingredients: Sequence[tuple[str, str]],
-        state: KitchenState,
-        actions: Sequence[Action],
-        space: ActionSpace | None = None,
+    def score(
+        self, sf: SentenceFeatures, state: KitchenState, actions: Sequence[Action], space: ActionSpace | None = None
     ) -> float:
-        """The model's score of one action sequence for a sentence from ``state``: the score
-        the search ranks it by (raises :class:`~bakebot.errors.PreconditionError` if the
+        """The model's score of one action sequence for an analysed sentence from ``state``: the
+        score the search ranks it by (raises :class:`~bakebot.errors.PreconditionError` if the
         sequence is not allowed from ``state``)."""
         self._check_fitted()
         space = space or self.space_
         run(state, actions, space)
-        sf = self.sentence_features(text, recipe_words(ingredients))
-        return sum(self.weights_.get(f, 0.0) for f in sequence_features(sf, state, actions, space))
+        return self.score_features(sequence_features(sf, state, actions, space))
+
+    def score_features(self, features: Iterable[str]) -> float:
+        """The sum of the weights of ``features`` (a sequence's, repeats counted)."""
+        return sum(map(self.weights_.get, features, itertools.repeat(0.0)))
 
     def predict(
         self, sentences: Sequence[str], ingredients: Sequence[tuple[str, str]], space: ActionSpace | None = None

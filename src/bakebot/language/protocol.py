@@ -145,10 +145,13 @@ def _search_errors(values: list[dict[str, Any]]) -> dict[str, int]:
 
 
 def search_errors_text(result: Mapping[str, Any]) -> str:
-    """The search errors of each feature set of a protocol's result, as one line of text."""
-    return ", ".join(f"{fs} {f['search_errors']} of {f['sentences_wrong']} wrong sentences"
-                     for fs, f in result.items() if isinstance(f, dict) and "search_errors" in f) + (
-        " (a search error: the model scores the gold above what the search found)")
+    """The search errors of each feature set of a protocol's result, as one line of text; empty
+    when a feature set's result does not hold them."""
+    sets = {fs: f for fs, f in result.items() if fs != "config"}
+    if not all("search_errors" in f for f in sets.values()):
+        return ""
+    counts = ", ".join(f"{fs} {f['search_errors']} of {f['sentences_wrong']} wrong sentences" for fs, f in sets.items())
+    return counts + " (a search error: the model scores the gold above what the search found)"
 
 
 def _checked(config: Mapping[str, Any] | None, feature_sets: Sequence[str]) -> tuple[tuple[str, Any], ...]:
