@@ -82,8 +82,10 @@ def test_coverage_of_the_2012_language() -> None:
 def test_quick_settings_and_overrides() -> None:
     q = Settings.for_mode(quick=True, trials=7)
     assert (q.splits, q.curve_splits, q.curve_sizes, q.trials) == (3, 1, (1, 10, 45), 7)
+    assert (q.data_orders, q.data_sizes) == (1, (5, 10))
     full = Settings.for_mode()
     assert (full.splits, full.curve_splits, full.trials, full.curve_sizes[-1]) == (20, 3, 27, 45)
+    assert (full.data_orders, full.data_sizes) == (3, None)
     assert full.command() == "bakebot experiments --out docs --splits 20 --curve-splits 3 --trials 27 --seed 0"
     with pytest.raises(Exception, match="splits must be at least 1"):
         Settings.for_mode(splits=0)
@@ -124,6 +126,13 @@ def test_quick_run_on_the_real_corpus(corpus_root: Path, tmp_path: Path) -> None
     assert data["coverage"]["bakebot-2012"]["paper_definition"]["sentences"] == data["corpora"]["bakebot-2012"][
         "sentences"]
     assert data["trials"]["recovery"]["paper"]["runs"] == 5
+    # the dev scores against growing training sets, as a table in section 3
+    dc = data["data_curve"]
+    assert (dc["sizes"], dc["orders"], dc["test_recipes"]) == ([5, 10], 1, data["corpora"]["bakebot/dev"]["recipes"])
+    row = next(line for line in md.splitlines() if line.startswith("| dev sentence accuracy | "))
+    means = [dc["full"][n]["sentence_accuracy"]["mean"] for n in ("5", "10")]
+    assert row == "| dev sentence accuracy | " + " | ".join(f"{100 * m:.1f}% ± 0.0%" for m in means) + " |"
+    assert "each doubling of the training recipes" not in md  # one size of 10 recipes or more: no slope
     assert not list(out.glob(".*tmp*")), "no temporary file is left behind"
     # the second run reads every trained model's scores back from the cache
     messages.clear()

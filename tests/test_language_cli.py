@@ -239,6 +239,33 @@ def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
     assert "more wrong sentences" in text if len(wrong) > 1 else True
 
 
+def test_evaluate_learning_curve_with_a_test_set(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    test = tmp_path / "test"
+    test.mkdir()
+    for name in ("oat-drops", "fruit-bowl"):  # the same recipes, as test recipes of other names
+        d = json.loads((CORPUS / f"{name}.json").read_text())
+        d["id"] = f"held-out-{name}"
+        (test / f"held-out-{name}.json").write_text(json.dumps(d))
+    args = ("evaluate", "--learning-curve", "--corpus", CORPUS, "--test", test, "--splits", "2", "--out", tmp_path)
+    code, out = invoke(*args, "--json")
+    assert code == 0
+    res = json.loads(out)
+    n = len(list(CORPUS.glob("*.json")))
+    assert res["sizes"] == [5, n] and res["orders"] == 2 and res["test_recipes"] == 2
+    assert res["sentences"] == sum(len(load_recipe(p).sentences) for p in test.glob("*.json"))
+    for size in res["sizes"]:
+        f = res["full"][str(size)]
+        assert 0.0 <= f["sentence_accuracy"]["mean"] <= 1.0
+        assert all(0 <= r <= res["sentences"] for r in f["sentences_right"])
+    assert res["full"][str(n)]["sentence_accuracy"]["std"] == 0.0  # every recipe: one model, whatever the order
+    assert json.loads((tmp_path / "data_curve.json").read_text()) == res
+    assert invoke(*args, "--json") == (code, out)  # read back from the cache, identical
+    code, text = invoke(*args)
+    assert "test recipes (" in text and f"{n:>18}" in text and "wrote" in text
+    assert "--learning-curve" in fails(capsys, "evaluate", "--test", test)
+    assert "give one" in fails(capsys, *args[:-2], "--protocol", "paper")
+
+
 def test_evaluate_folds_trains_with_the_given_regularisation(tmp_path: Path) -> None:
     code, out = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--lexical-l2", "0", "--json")
     assert code == 0

@@ -451,6 +451,50 @@ def test_the_paper_protocol_searches_the_paper_features_as_the_papers_code(monke
     assert protocol.search_errors_text(out).startswith("paper 1 of 7 wrong sentences, full 1 of 7 wrong sentences")
 
 
+def test_data_curve_grows_nested_training_sets_against_one_test_set(monkeypatch: pytest.MonkeyPatch) -> None:
+    import math
+    from types import SimpleNamespace
+
+    from bakebot.language import protocol
+
+    assert protocol.doubling_sizes(114) == [5, 10, 20, 40, 80, 114]
+    assert protocol.doubling_sizes(40) == [5, 10, 20, 40]
+    assert protocol.doubling_sizes(3) == [3]
+    jobs: list[protocol.Job] = []
+
+    def fake_run_jobs(todo: list[protocol.Job], *args: object) -> dict[str, dict[str, float]]:
+        jobs.extend(todo)  # a score linear in log2 of the training size: 10 points a doubling
+        return {j.key(): {m: 0.1 * math.log2(j.size) for m in protocol.METRICS}
+                | {"sentences": 7, "sentences_right": j.size} for j in todo}
+
+    monkeypatch.setattr(protocol, "run_jobs", fake_run_jobs)
+    train = [SimpleNamespace(id=f"r{n:02d}") for n in range(24)]
+    test = [SimpleNamespace(id=f"t{n}") for n in range(3)]
+    out = protocol.data_curve(train, test, n_orders=3, seed=1)  # type: ignore[arg-type]
+    assert out["sizes"] == [5, 10, 20, 24] and (out["train_recipes"], out["test_recipes"]) == (24, 3)
+    # one model per order and size, but all 24 recipes are one training set: trained once
+    assert len(jobs) == 3 * 3 + 1 and len({j.key() for j in jobs}) == len(jobs)
+    assert all(j.test == ("t0", "t1", "t2") and j.feature_set == "full" for j in jobs)
+    for o in range(3):  # each order grows: every smaller training set lies inside the larger ones
+        sets = [set(j.train) for j in sorted(jobs, key=lambda j: j.size) if j.split == o]
+        assert all(a < b for a, b in zip(sets, sets[1:], strict=False))
+    assert len({j.train for j in jobs if j.size == 5}) == 3  # the orders differ
+    assert out["full"]["10"]["sentence_accuracy"] == {"mean": round(0.1 * math.log2(10), 4), "std": 0.0}
+    assert out["full"]["24"]["sentences_right"] == [24, 24, 24] and out["sentences"] == 7
+    assert out["sentence_accuracy_per_doubling"] == pytest.approx(0.1, abs=1e-3)
+    jobs.clear()
+    assert protocol.data_curve(train, test, n_orders=3, seed=1) == out  # type: ignore[arg-type]
+    assert protocol.data_curve(train, test, sizes=[5], n_orders=1)["sentence_accuracy_per_doubling"] is None  # type: ignore[arg-type]
+    for bad, message in (
+        ({"test": [*test, train[0]]}, "1 recipe.s. in both the training and the test set, e.g. r00"),
+        ({"test": []}, "need training and test recipes; got 24 and 0"),
+        ({"sizes": [0, 30]}, r"training sizes must lie in 1..24 .the training recipes.; got \[0, 30\]"),
+        ({"n_orders": 0}, "at least one order"),
+    ):
+        with pytest.raises(ModelError, match=message):
+            protocol.data_curve(**({"train": train, "test": test} | bad))  # type: ignore[arg-type]
+
+
 # -- ablation -----------------------------------------------------------------------------
 
 

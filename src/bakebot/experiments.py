@@ -9,7 +9,7 @@ The sections:
 1. sentence and recipe accuracy on the 2012 corpus, the paper's protocol (random 45/15
    splits), ``paper`` and ``full`` features, with and without the numbers (5.2);
 2. the learning curves of Figures 6 and 7;
-3. the shipped model on ``corpus/bakebot/dev``;
+3. the shipped model on ``corpus/bakebot/dev``, and how its scores grow with the training recipes;
 4. coverage: the share of gold sentences the robot does alone, by capability profile (5.3);
 5. repeated trials of the bundled Afghan Biscuits on the simulated robot (5.1).
 
@@ -36,6 +36,8 @@ from bakebot.language.protocol import search_errors_text
 
 CURVE_SIZES = (1, 5, 10, 15, 20, 25, 30, 35, 40, 45)
 QUICK_CURVE_SIZES = (1, 10, 45)
+#: the training sizes of a quick run's data curve on dev (a full run doubles from 5 to all of train)
+QUICK_DATA_SIZES = (5, 10)
 FEATURE_SETS = ("paper", "full")
 PROFILES = ("paper", "extended")
 RECOVERIES = ("paper", "full")
@@ -68,6 +70,8 @@ class Settings:
     trials: int = 27
     seed: int = 0
     quick: bool = False
+    data_orders: int = 3  # random orders of the training recipes in the data curve on dev
+    data_sizes: tuple[int, ...] | None = None  # its training sizes (None: doubling, 5 to all)
 
     @classmethod
     def for_mode(
@@ -78,9 +82,9 @@ class Settings:
         trials: int | None = None,
         seed: int = 0,
     ) -> Settings:
-        """The defaults of the mode (``quick``: 3 splits, 1 curve split of sizes 1, 10, 45, 5 trials),
-        with the given values in their place."""
-        base = cls(3, 1, QUICK_CURVE_SIZES, 5, seed, True) if quick else cls(seed=seed)
+        """The defaults of the mode (``quick``: 3 splits, 1 curve split of sizes 1, 10, 45, 5 trials,
+        a data curve of 5 and 10 recipes in 1 order), with the given values in their place."""
+        base = cls(3, 1, QUICK_CURVE_SIZES, 5, seed, True, 1, QUICK_DATA_SIZES) if quick else cls(seed=seed)
         s = cls(
             splits if splits is not None else base.splits,
             curve_splits if curve_splits is not None else base.curve_splits,
@@ -88,6 +92,8 @@ class Settings:
             trials if trials is not None else base.trials,
             seed,
             quick,
+            base.data_orders,
+            base.data_sizes,
         )
         for name, value in (("splits", s.splits), ("curve_splits", s.curve_splits), ("trials", s.trials)):
             if value < 1:
@@ -230,7 +236,7 @@ def run_experiments(
     ``cache`` keeps one file per trained model, so an interrupted run resumes; ``progress`` is
     told what is being done. Returns a JSON-ready dict for :func:`write_results`.
     """
-    from bakebot.language.protocol import PAPER_FIGURES, learning_curve, paper_protocol
+    from bakebot.language.protocol import PAPER_FIGURES, data_curve, learning_curve, paper_protocol
 
     s = settings or Settings()
     root = corpus if corpus is not None else default_corpus()
@@ -255,6 +261,9 @@ def run_experiments(
                            feature_sets=FEATURE_SETS, cache=cache, workers=workers, progress=job_done)
     say("the shipped model on bakebot/dev")
     dev = _dev_scores(corpora["bakebot/dev"])
+    say(f"data curve: bakebot/dev against growing sets of bakebot/train, {s.data_orders} order(s)")
+    data = data_curve(corpora["bakebot/train"], corpora["bakebot/dev"], sizes=s.data_sizes, n_orders=s.data_orders,
+                      seed=s.seed, cache=cache, workers=workers, progress=job_done)
     say("coverage by capability profile")
     cov = coverage(corpora)
     say(f"trials: {s.trials} runs of Afghan Biscuits per recovery policy")
@@ -270,12 +279,14 @@ def run_experiments(
             "seed": s.seed,
             "quick": s.quick,
             "feature_sets": list(FEATURE_SETS),
+            "data_orders": s.data_orders,
         },
         "corpora": {k: {"recipes": len(v), "sentences": sum(len(r.sentences) for r in v),
                         "load_errors": load_errors[k]} for k, v in corpora.items()},
         "paper_protocol": protocol,
         "learning_curve": curve,
         "dev": dev,
+        "data_curve": data,
         "coverage": cov,
         "trials": tri,
         "paper": {
@@ -438,6 +449,8 @@ def render_markdown(res: dict[str, Any]) -> str:
         add("|" + "---|" * len(errors))
         add("| " + " | ".join(str(n) for n in errors.values()) + " |")
     add("")
+    if "data_curve" in res:
+        L += _data_curve_lines(res["data_curve"])
 
     # 4. coverage
     cov = res["coverage"]
@@ -499,6 +512,29 @@ def render_markdown(res: dict[str, Any]) -> str:
         + "; the paper: pour 8, mix 27, scrape 16, into the oven 18. " + _trials_sentence(tri))
     add("")
     return "\n".join(L)
+
+
+def _data_curve_lines(curve: dict[str, Any]) -> list[str]:
+    """Section 3's table of the dev scores against the number of training recipes."""
+    sizes, full = curve["sizes"], curve["full"]
+    out = [
+        f"How the dev scores grow with labelled data: full-features models trained on {', '.join(map(str, sizes))} "
+        f"of the {curve['train_recipes']} training recipes (the training recipes in {curve['orders']} random "
+        "order(s), each grown; mean ± std over the orders; all of them is the shipped model's training set), "
+        "scored on the dev recipes' gold sentences.",
+        "",
+        "| training recipes | " + " | ".join(map(str, sizes)) + " |",
+        "|---|" + "---|" * len(sizes),
+        "| dev sentence accuracy | " + " | ".join(_ms(full[str(n)]["sentence_accuracy"]) for n in sizes) + " |",
+        "| dev recipe accuracy, gold sentences | " + " | ".join(_ms(full[str(n)]["recipe_accuracy"]) for n in sizes)
+        + " |",
+        "",
+    ]
+    slope = curve.get("sentence_accuracy_per_doubling")
+    if slope is not None:
+        out += [f"From 10 recipes up, each doubling of the training recipes adds {100 * slope:.1f} points of sentence "
+                "accuracy (least squares on log2 of the size).", ""]
+    return out
 
 
 def _accuracy_sentence(proto: dict[str, Any], paper: dict[str, Any]) -> str:

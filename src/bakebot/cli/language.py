@@ -141,9 +141,22 @@ def evaluate_cmd(
     protocol: Annotated[
         str | None, typer.Option(help="'paper': repeated random 45/15 splits, both feature sets.")
     ] = None,
-    splits: Annotated[int, typer.Option(help="Number of random splits (paper protocol, learning curve).")] = 20,
+    splits: Annotated[
+        int, typer.Option(help="Number of random splits (paper protocol, learning curve); with --test, of random "
+                          "orders [3].")
+    ] = 20,
     seed: Annotated[int, typer.Option(help="Seed of the splits.")] = 0,
-    learning_curve: Annotated[bool, typer.Option("--learning-curve", help="Paper Figures 6 and 7.")] = False,
+    learning_curve: Annotated[
+        bool,
+        typer.Option("--learning-curve", help="Paper Figures 6 and 7; with --test, the --corpus recipes grown as "
+                     "training data against the fixed --test recipes."),
+    ] = False,
+    test: Annotated[
+        list[Path] | None,
+        typer.Option("--test", help="With --learning-curve: the test corpus folders; --corpus is then the "
+                     "training recipes, taken in --splits random orders (default 3), each grown 5, 10, 20, ... "
+                     "up to all of them."),
+    ] = None,
     folds: Annotated[
         int | None, typer.Option(help="K-fold cross-validation over the --corpus folders' recipes (full features).")
     ] = None,
@@ -187,6 +200,13 @@ def evaluate_cmd(
     if config and learning_curve:
         raise BakebotError("--learning-curve takes none of --l2, --lexical-l2, --ablate and --margin: "
                            "it trains the models as bakebot experiments does")
+    if test and not learning_curve:
+        raise BakebotError("--test gives the fixed test recipes of --learning-curve; add --learning-curve")
+    if test:
+        if protocol is not None:
+            raise BakebotError("--test and --protocol are two experiments; give one")
+        _data_curve(_corpus_dirs(corpus, "bakebot/train"), test, 3 if splits == 20 else splits, seed, out, as_json)
+        return
     if segmentation:
         _segmentation(_corpus_dirs(corpus, "bakebot/dev"), as_json)
         return
@@ -281,6 +301,35 @@ def _cross_validate(
                f"({f['recipe_accuracy']['std']:.1%})")
     if show is not None:
         _show_errors(len(f["wrong"]), f["errors"], f["search_errors"])
+
+
+def _data_curve(train_dirs: list[Path], test_dirs: list[Path], orders: int, seed: int, out: Path,
+                as_json: bool) -> None:
+    from bakebot.files import write_text_atomic
+    from bakebot.language.protocol import data_curve
+
+    train, test = _load(train_dirs), _load(test_dirs)
+
+    def progress(job: object, r: dict[str, float]) -> None:
+        if not as_json:
+            typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)  # type: ignore[attr-defined]
+
+    c = data_curve(train, test, n_orders=orders, seed=seed, cache=out / "cache", progress=progress)
+    write_text_atomic(out / "data_curve.json", json.dumps(c, indent=2))
+    if as_json:
+        typer.echo(json.dumps(c, indent=2))
+        return
+    typer.echo(f"{c['test_recipes']} test recipes ({c['sentences']} sentences), full features trained on growing "
+               f"sets of the {c['train_recipes']} training recipes, {orders} random order(s), seed {seed}: mean (std)")
+    typer.echo(f"{'training recipes':>18}{'sentence accuracy':>20}{'recipe accuracy, gold sentences':>34}")
+    for n in c["sizes"]:
+        f = c["full"][str(n)]
+        typer.echo(f"{n:>18}" + f"{f['sentence_accuracy']['mean']:.1%} ({f['sentence_accuracy']['std']:.1%})".rjust(20)
+                   + f"{f['recipe_accuracy']['mean']:.1%} ({f['recipe_accuracy']['std']:.1%})".rjust(34))
+    if (slope := c["sentence_accuracy_per_doubling"]) is not None:
+        typer.echo(f"each doubling of the training recipes (from 10 up) adds {100 * slope:.1f} points of sentence "
+                   "accuracy (least squares on log2 of the size)")
+    typer.echo(f"wrote {out}/data_curve.json")
 
 
 def _settings(config: dict[str, object], lead: str = "") -> str:

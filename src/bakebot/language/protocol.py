@@ -1,5 +1,6 @@
 """The paper's experiments on the 2012 corpus: repeated random 45/15 splits (5.2) and the
-learning curves of Figures 6 and 7; and k-fold cross-validation over any corpus.
+learning curves of Figures 6 and 7; k-fold cross-validation over any corpus; and how a
+fixed test set's scores grow with the number of training recipes (:func:`data_curve`).
 
 Every (feature set, split, training size) is one job; jobs run in parallel processes and
 each result is written atomically to a cache folder as it finishes, so an interrupted run
@@ -261,6 +262,72 @@ def learning_curve(
         out[fs] = {
             str(n): _summary([res[j.key()] for j in jobs if j.feature_set == fs and j.size == n]) for n in sizes
         }
+    return out
+
+
+def doubling_sizes(n: int, start: int = 5) -> list[int]:
+    """Training sizes for :func:`data_curve`: ``start``, doubled while below ``n``, then ``n``."""
+    if n < 1:
+        raise ModelError("need at least one training recipe")
+    sizes = []
+    size = start
+    while size < n:
+        sizes.append(size)
+        size *= 2
+    return [*sizes, n]
+
+
+def per_doubling(curve: Mapping[str, Any], metric: str = "sentence_accuracy", smallest: int = 10) -> float | None:
+    """How much ``metric`` gains with each doubling of the training recipes: the least-squares
+    slope of its mean against log2(size), over the sizes of at least ``smallest`` recipes
+    (the first few recipes gain far more than the rest); ``None`` below two such sizes."""
+    points = [(np.log2(n), curve["full"][str(n)][metric]["mean"]) for n in curve["sizes"] if n >= smallest]
+    if len(points) < 2:
+        return None
+    x, y = np.array(points).T
+    return round(float(np.polyfit(x, y, 1)[0]), 4)
+
+
+def data_curve(
+    train: Sequence[CorpusRecipe],
+    test: Sequence[CorpusRecipe],
+    sizes: Sequence[int] | None = None,
+    n_orders: int = 3,
+    seed: int = 0,
+    cache: Path | None = None,
+    workers: int | None = None,
+    progress: Callable[[Job, dict[str, Any]], None] | None = None,
+) -> dict[str, Any]:
+    """Scores of ``full`` models on a fixed ``test`` set against the number of ``train``
+    recipes they learn from: how accuracy grows with labelled data.
+
+    The training recipes are put in ``n_orders`` random orders (seeded) and each order is
+    grown through ``sizes`` (default :func:`doubling_sizes`); every size is one model, mean
+    and spread over the orders. All the recipes are one training set whatever the order, so
+    that size is trained once."""
+    ids = sorted(r.id for r in train)
+    test_ids = tuple(sorted(r.id for r in test))
+    if not ids or not test_ids:
+        raise ModelError(f"need training and test recipes; got {len(ids)} and {len(test_ids)}")
+    if overlap := set(ids) & set(test_ids):
+        raise ModelError(f"{len(overlap)} recipe(s) in both the training and the test set, e.g. {min(overlap)}")
+    if n_orders < 1:
+        raise ModelError(f"need at least one order of the training recipes; got {n_orders}")
+    sizes = list(sizes) if sizes is not None else doubling_sizes(len(ids))
+    if bad := [n for n in sizes if not 1 <= n <= len(ids)]:
+        raise ModelError(f"training sizes must lie in 1..{len(ids)} (the training recipes); got {bad}")
+    rng = np.random.default_rng(seed)
+    orders = [[ids[i] for i in rng.permutation(len(ids))] for _ in range(n_orders)]
+    jobs = {(o, n): Job("full", o if n < len(ids) else 0, n, tuple(sorted(order[:n])), test_ids, seed)
+            for o, order in enumerate(orders) for n in sizes}
+    res = run_jobs(list(dict.fromkeys(jobs.values())), [*train, *test], cache, workers, progress)
+    out: dict[str, Any] = {"sizes": sizes, "orders": n_orders, "seed": seed, "train_recipes": len(ids),
+                           "test_recipes": len(test_ids)}
+    out["full"] = {str(n): _summary([res[jobs[o, n].key()] for o in range(n_orders)])
+                   | {"sentences_right": [res[jobs[o, n].key()]["sentences_right"] for o in range(n_orders)]}
+                   for n in sizes}
+    out["sentences"] = res[jobs[0, sizes[0]].key()]["sentences"]
+    out["sentence_accuracy_per_doubling"] = per_doubling(out)
     return out
 
 
