@@ -136,3 +136,34 @@ def test_ingredient_words_leave_units_and_parentheses_out() -> None:
 
 def test_numbered_ids_drop_the_number() -> None:
     assert ingredient_words("butter-2", "2 tablespoons butter").id_stems == ("butter",)
+
+
+def _found(lines: list[tuple[str, str]], sentence: str) -> dict[str, tuple[str, int | None, bool]]:
+    got = find_mentions(tokenize(sentence), [ingredient_words(i, t) for i, t in lines])
+    return {i: (m.kind, m.position, m.shadowed) for i, m in got.items()}
+
+
+def test_an_egg_and_an_egg_yolk_are_two_ingredients() -> None:
+    lines = [("egg", "1 large egg"), ("egg-yolk", "1 egg yolk")]
+    assert _found(lines, "Add in egg, egg yolk and vanilla.") == {"egg": (FULL, 2, False), "egg-yolk": (FULL, 3, False)}
+    # the yolks are the egg yolk's, not the egg's
+    assert _found(lines, "Whisk the yolks with sugar.") == {"egg": (NONE, None, False), "egg-yolk": (HEAD, 2, False)}
+
+
+def test_the_yolks_and_whites_of_listed_eggs() -> None:
+    eggs = [("eggs", "3 eggs, separated"), ("sugar", "1 cup white sugar")]
+    assert _found(eggs, "Whisk the yolks with sugar.")["eggs"] == (HEAD, 2, False)
+    # "white" is no part of an egg here: white sugar is sugar
+    assert _found(eggs, "Cream the butter and white sugar.")["eggs"] == (NONE, None, False)
+    whites = [("egg-whites", "2 egg whites"), ("eggs", "2 eggs")]
+    assert _found(whites, "Beat the egg whites.") == {"egg-whites": (FULL, 2, False), "eggs": (FULL, 2, True)}
+
+
+def test_a_sugar_named_another_way_is_that_sugar_before_sugar_only() -> None:
+    lines = [("powdered-sugar", "1 cup powdered sugar"), ("granulated-sugar", "1/2 cup granulated sugar")]
+    assert _found(lines, "Sift in the icing sugar.")["powdered-sugar"] == (FULL, 3, False)
+    assert _found(lines, "Beat in the confectioners' sugar.")["powdered-sugar"] == (FULL, 3, False)
+    assert _found(lines, "Add the caster sugar.")["granulated-sugar"] == (FULL, 2, False)
+    # the icing alone is a frosting, no sugar
+    assert _found(lines, "Spread the icing on the cake.")["powdered-sugar"] == (NONE, None, False)
+    assert [t.stem for t in tokenize("icing sugar, icing")] == ["powder", "sugar", "ice"]

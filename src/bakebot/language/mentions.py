@@ -12,7 +12,7 @@ import re
 from dataclasses import dataclass
 
 from bakebot.language.lexicon import CATEGORIES, STOPWORDS, categories_of
-from bakebot.language.text import Token, stem, tokenize
+from bakebot.language.text import Token, stem, stems_of, tokenize
 
 FULL, HEAD, MODIFIER, LINE, NONE = "full", "head", "mod", "line", "none"
 _STRENGTH = {FULL: 4, HEAD: 3, MODIFIER: 2, LINE: 1, NONE: 0}
@@ -40,6 +40,12 @@ DESCRIPTORS = frozenset(
         "virgin organic room temperature softened melted cold warm whole plain raw allpurpose"
     ).split()
 )
+
+
+_EGG = stem("egg")
+#: the yolks of eggs, which name the eggs of the list when no ingredient is the yolks ("white" is
+#: no such part: "white sugar")
+_EGG_PARTS = frozenset(stem(w) for w in ("yolk", "yolks"))
 
 
 @dataclass(frozen=True, slots=True)
@@ -74,7 +80,7 @@ class IngredientWords:
 
 def ingredient_words(iid: str, line: str) -> IngredientWords:
     parts = [p for p in iid.split("-") if p and not p.isdigit()]
-    id_stems = tuple(stem(p) for p in parts)
+    id_stems = tuple(stems_of(parts))
     toks = {t.stem for t in tokenize(re.sub(r"\([^)]*\)", " ", line))}
     line_stems = frozenset(s for s in toks if s.isalpha() and s not in _UNITS and s not in STOPWORDS) - set(id_stems)
     all_stems = frozenset(id_stems) | line_stems
@@ -91,7 +97,12 @@ class Mention:
     after_except: bool
 
 
-def _matches(words: IngredientWords, stems: list[str]) -> list[tuple[int, int, int]]:
+def _egg_parts(ingredients: list[IngredientWords]) -> frozenset[str]:
+    """The parts of an egg that name the eggs of the list: those no ingredient's id names."""
+    return _EGG_PARTS - {s for w in ingredients for s in w.id_stems}
+
+
+def _matches(words: IngredientWords, stems: list[str], egg_parts: frozenset[str]) -> list[tuple[int, int, int]]:
     """(position, length, strength) of each match of the ingredient in the sentence."""
     out: list[tuple[int, int, int]] = []
     ids = words.id_stems
@@ -103,8 +114,10 @@ def _matches(words: IngredientWords, stems: list[str]) -> list[tuple[int, int, i
                 if tuple(stems[i : i + k]) == full:
                     out.append((i, k, _STRENGTH[FULL]))
     heads = words.heads
+    parts = egg_parts if words.head == _EGG else frozenset()
     for i, s in enumerate(stems):
-        if n > 1 and s in heads:
+        # the head noun; or "the yolks" of ``eggs``, unless an ingredient is the yolks ("egg-yolk")
+        if (n > 1 and s in heads) or s in parts:
             out.append((i, 1, _STRENGTH[HEAD]))
         elif n > 1 and s in ids[:-1]:
             out.append((i, 1, _STRENGTH[MODIFIER]))
@@ -117,8 +130,9 @@ def covered_positions(tokens: tuple[Token, ...], ingredients: list[IngredientWor
     """Word positions inside a full or head-noun mention of some ingredient ("heavy cream")."""
     stems = [t.stem for t in tokens]
     out: set[int] = set()
+    parts = _egg_parts(ingredients)
     for w in ingredients:
-        for pos, length, strength in _matches(w, stems):
+        for pos, length, strength in _matches(w, stems, parts):
             if strength >= _STRENGTH[HEAD]:
                 out.update(range(pos, pos + length))
     return frozenset(out)
@@ -128,8 +142,9 @@ def find_mentions(tokens: tuple[Token, ...], ingredients: list[IngredientWords])
     stems = [t.stem for t in tokens]
     owner: dict[int, float] = {}  # token position -> strongest strength claiming it
     found: dict[str, list[tuple[int, int, int]]] = {}
+    parts = _egg_parts(ingredients)
     for w in ingredients:
-        ms = _matches(w, stems)
+        ms = _matches(w, stems, parts)
         found[w.id] = ms
         for pos, length, strength in ms:
             for p in range(pos, pos + length):

@@ -19,15 +19,27 @@ class Token:
     index: int
 
 
-#: stems read as another: the same food under another name
-SYNONYMS = {"confection": "powder", "yolk": "egg", "icing": "powder", "caster": "granul", "superfin": "granul",
-            "yoghurt": "yogurt"}
+#: stems read as another: the same food under another spelling
+SYNONYMS = {"yoghurt": "yogurt"}
+#: the names of a sugar read as another's, before "sugar" only: "icing sugar" is powdered
+#: sugar, "icing" alone is a frosting, "caster sugar" is granulated
+SUGARS = {"confection": "powder", "ice": "powder", "caster": "granul", "superfin": "granul"}
+_SUGAR = "sugar"
 
 
 @lru_cache(maxsize=65536)
 def stem(word: str) -> str:
     s = str(_STEMMER.stemWord(word))
     return SYNONYMS.get(s, s)
+
+
+def stems_of(words: list[str] | tuple[str, ...]) -> list[str]:
+    """The stems of a run of words, a sugar's other name read as its usual one ("icing sugar")."""
+    out = [stem(w) for w in words]
+    for i in range(len(out) - 1):
+        if out[i + 1] == _SUGAR and out[i] in SUGARS:
+            out[i] = SUGARS[out[i]]
+    return out
 
 
 _PLAIN = (
@@ -77,4 +89,4 @@ def clause_leads(text: str) -> tuple[tuple[int, str], ...]:
 
 def tokenize(text: str) -> tuple[Token, ...]:
     words = _WORD_RE.findall(normalise(text))
-    return tuple(Token(w, stem(w), i) for i, w in enumerate(words))
+    return tuple(Token(w, s, i) for i, (w, s) in enumerate(zip(words, stems_of(words), strict=True)))
