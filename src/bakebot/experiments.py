@@ -22,7 +22,7 @@ from __future__ import annotations
 import json
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -84,16 +84,15 @@ class Settings:
     ) -> Settings:
         """The defaults of the mode (``quick``: 3 splits, 1 curve split of sizes 1, 10, 45, 5 trials,
         a data curve of 5 and 10 recipes in 1 order), with the given values in their place."""
-        base = cls(3, 1, QUICK_CURVE_SIZES, 5, seed, True, 1, QUICK_DATA_SIZES) if quick else cls(seed=seed)
-        s = cls(
-            splits if splits is not None else base.splits,
-            curve_splits if curve_splits is not None else base.curve_splits,
-            base.curve_sizes,
-            trials if trials is not None else base.trials,
-            seed,
-            quick,
-            base.data_orders,
-            base.data_sizes,
+        base = cls(seed=seed)
+        if quick:
+            base = replace(base, splits=3, curve_splits=1, curve_sizes=QUICK_CURVE_SIZES, trials=5, quick=True,
+                           data_orders=1, data_sizes=QUICK_DATA_SIZES)
+        s = replace(
+            base,
+            splits=base.splits if splits is None else splits,
+            curve_splits=base.curve_splits if curve_splits is None else curve_splits,
+            trials=base.trials if trials is None else trials,
         )
         for name, value in (("splits", s.splits), ("curve_splits", s.curve_splits), ("trials", s.trials)):
             if value < 1:

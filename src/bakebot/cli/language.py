@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -13,6 +14,9 @@ from bakebot.errors import BakebotError, CorpusError
 from bakebot.kitchen import format_actions
 from bakebot.language import Grounder, data_hash, load_model
 from bakebot.language.features import FEATURE_GROUPS
+
+if TYPE_CHECKING:
+    from bakebot.language.protocol import Job
 
 LOW_P = 0.5
 
@@ -273,18 +277,24 @@ def _segmentation(dirs: list[Path], as_json: bool) -> None:
     )
 
 
+def _progress(as_json: bool) -> Callable[[Job, dict[str, Any]], None] | None:
+    """A line on stderr for each model a protocol trains (none with ``--json``)."""
+    if as_json:
+        return None
+
+    def say(job: Job, r: dict[str, Any]) -> None:
+        typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)
+
+    return say
+
+
 def _cross_validate(
     dirs: list[Path], k: int, seed: int, out: Path, as_json: bool, config: dict[str, object], show: int | None
 ) -> None:
     from bakebot.language.protocol import cross_validate
 
     recipes = _load(dirs)
-
-    def progress(job: object, r: dict[str, float]) -> None:
-        if not as_json:
-            typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)  # type: ignore[attr-defined]
-
-    res = cross_validate(recipes, k=k, seed=seed, cache=out / "cache", progress=progress, config=config)
+    res = cross_validate(recipes, k=k, seed=seed, cache=out / "cache", progress=_progress(as_json), config=config)
     if as_json:
         typer.echo(json.dumps(res, indent=2))
         return
@@ -309,12 +319,7 @@ def _data_curve(train_dirs: list[Path], test_dirs: list[Path], orders: int, seed
     from bakebot.language.protocol import data_curve
 
     train, test = _load(train_dirs), _load(test_dirs)
-
-    def progress(job: object, r: dict[str, float]) -> None:
-        if not as_json:
-            typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)  # type: ignore[attr-defined]
-
-    c = data_curve(train, test, n_orders=orders, seed=seed, cache=out / "cache", progress=progress)
+    c = data_curve(train, test, n_orders=orders, seed=seed, cache=out / "cache", progress=_progress(as_json))
     write_text_atomic(out / "data_curve.json", json.dumps(c, indent=2))
     if as_json:
         typer.echo(json.dumps(c, indent=2))
@@ -358,13 +363,9 @@ def _paper(
         raise BakebotError(f"no recipes in {', '.join(map(str, dirs))}")
     cache = out / "cache"
 
-    def progress(job: object, r: dict[str, float]) -> None:
-        if not as_json:
-            typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)  # type: ignore[attr-defined]
-
     if curve:
         c = learning_curve(recipes, n_splits=min(splits, 5) if splits == 20 else splits, seed=seed, cache=cache,
-                           progress=progress)
+                           progress=_progress(as_json))
         from bakebot.files import write_text_atomic
 
         write_text_atomic(out / "learning_curve.json", json.dumps(c, indent=2))
@@ -377,7 +378,8 @@ def _paper(
         else:
             typer.echo(f"wrote {out}/learning_curve.json and the two PNGs beside it")
         return
-    result = paper_protocol(recipes, n_splits=splits, seed=seed, cache=cache, progress=progress, config=config)
+    result = paper_protocol(recipes, n_splits=splits, seed=seed, cache=cache, progress=_progress(as_json),
+                            config=config)
     if as_json:
         typer.echo(json.dumps(result, indent=2))
         return

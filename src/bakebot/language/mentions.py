@@ -42,10 +42,9 @@ DESCRIPTORS = frozenset(
 )
 
 
-_EGG = stem("egg")
-#: the yolks of eggs, which name the eggs of the list when no ingredient is the yolks ("white" is
-#: no such part: "white sugar")
-_EGG_PARTS = frozenset(stem(w) for w in ("yolk", "yolks"))
+#: a part of a food, by its stem, and the head noun of the food it is part of: "the yolks" name
+#: the list's eggs when no ingredient is the yolks ("white" is no such part: "white sugar")
+PARTS = {stem("yolk"): stem("egg")}
 
 
 @dataclass(frozen=True, slots=True)
@@ -97,12 +96,13 @@ class Mention:
     after_except: bool
 
 
-def _egg_parts(ingredients: list[IngredientWords]) -> frozenset[str]:
-    """The parts of an egg that name the eggs of the list: those no ingredient's id names."""
-    return _EGG_PARTS - {s for w in ingredients for s in w.id_stems}
+def _free_parts(ingredients: list[IngredientWords]) -> dict[str, str]:
+    """The :data:`PARTS` that name a whole food of the list: those no ingredient's id names."""
+    named = {s for w in ingredients for s in w.id_stems}
+    return {part: food for part, food in PARTS.items() if part not in named}
 
 
-def _matches(words: IngredientWords, stems: list[str], egg_parts: frozenset[str]) -> list[tuple[int, int, int]]:
+def _matches(words: IngredientWords, stems: list[str], parts: dict[str, str]) -> list[tuple[int, int, int]]:
     """(position, length, strength) of each match of the ingredient in the sentence."""
     out: list[tuple[int, int, int]] = []
     ids = words.id_stems
@@ -114,10 +114,9 @@ def _matches(words: IngredientWords, stems: list[str], egg_parts: frozenset[str]
                 if tuple(stems[i : i + k]) == full:
                     out.append((i, k, _STRENGTH[FULL]))
     heads = words.heads
-    parts = egg_parts if words.head == _EGG else frozenset()
     for i, s in enumerate(stems):
-        # the head noun; or "the yolks" of ``eggs``, unless an ingredient is the yolks ("egg-yolk")
-        if (n > 1 and s in heads) or s in parts:
+        # the head noun; or a part of the food ("the yolks" of ``eggs``)
+        if (n > 1 and s in heads) or parts.get(s) == words.head:
             out.append((i, 1, _STRENGTH[HEAD]))
         elif n > 1 and s in ids[:-1]:
             out.append((i, 1, _STRENGTH[MODIFIER]))
@@ -130,7 +129,7 @@ def covered_positions(tokens: tuple[Token, ...], ingredients: list[IngredientWor
     """Word positions inside a full or head-noun mention of some ingredient ("heavy cream")."""
     stems = [t.stem for t in tokens]
     out: set[int] = set()
-    parts = _egg_parts(ingredients)
+    parts = _free_parts(ingredients)
     for w in ingredients:
         for pos, length, strength in _matches(w, stems, parts):
             if strength >= _STRENGTH[HEAD]:
@@ -142,7 +141,7 @@ def find_mentions(tokens: tuple[Token, ...], ingredients: list[IngredientWords])
     stems = [t.stem for t in tokens]
     owner: dict[int, float] = {}  # token position -> strongest strength claiming it
     found: dict[str, list[tuple[int, int, int]]] = {}
-    parts = _egg_parts(ingredients)
+    parts = _free_parts(ingredients)
     for w in ingredients:
         ms = _matches(w, stems, parts)
         found[w.id] = ms

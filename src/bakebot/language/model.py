@@ -398,8 +398,11 @@ def _optimise(
 
 
 @functools.lru_cache(maxsize=1)
+@functools.cache
 def code_hash() -> str:
-    """A hash of the language code: a model trained by other code is stale."""
+    """A hash of the language code: a model trained by other code is stale. Computed once per
+    process (every job key of :mod:`bakebot.language.protocol` asks for it): the hash of the
+    code as it was when first asked, which is the code running."""
     h = hashlib.sha256()
     here = Path(__file__).parent
     for f in sorted(here.glob("*.py")):

@@ -321,12 +321,12 @@ def data_curve(
     jobs = {(o, n): Job("full", o if n < len(ids) else 0, n, tuple(sorted(order[:n])), test_ids, seed)
             for o, order in enumerate(orders) for n in sizes}
     res = run_jobs(list(dict.fromkeys(jobs.values())), [*train, *test], cache, workers, progress)
+    by_size = {n: [res[jobs[o, n].key()] for o in range(n_orders)] for n in sizes}
     out: dict[str, Any] = {"sizes": sizes, "orders": n_orders, "seed": seed, "train_recipes": len(ids),
                            "test_recipes": len(test_ids)}
-    out["full"] = {str(n): _summary([res[jobs[o, n].key()] for o in range(n_orders)])
-                   | {"sentences_right": [res[jobs[o, n].key()]["sentences_right"] for o in range(n_orders)]}
-                   for n in sizes}
-    out["sentences"] = res[jobs[0, sizes[0]].key()]["sentences"]
+    out["full"] = {str(n): _summary(v) | {"sentences_right": [r["sentences_right"] for r in v]}
+                   for n, v in by_size.items()}
+    out["sentences"] = by_size[sizes[0]][0]["sentences"]
     out["sentence_accuracy_per_doubling"] = per_doubling(out)
     return out
 
