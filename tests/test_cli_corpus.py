@@ -98,8 +98,10 @@ def test_demo_runs() -> None:
 
 @pytest.mark.slow
 def test_every_file_of_the_bakebot_corpus_is_valid(corpus_root: Path) -> None:
+    files = sorted((corpus_root / "bakebot").rglob("*.json"))
     code, lines = invoke("corpus", "check", str(corpus_root / "bakebot"))
-    assert (code, lines) == (0, ["144 valid, 0 invalid"])
+    assert (code, lines) == (0, [f"{len(files)} valid, 0 invalid"])
+    assert len(files) >= 144
 
 
 @pytest.mark.slow

@@ -222,3 +222,25 @@ def test_validate_stops_at_the_first_broken_rule() -> None:
         validate(recipe_from_dict(doc, "tiny.json"))
     assert info.value.sentence == 2 and info.value.text == "Bake it."
     assert bake(10) == recipe_from_dict(doc).sentences[1].actions[0]  # type: ignore[index]
+
+
+def test_ingredients_given_as_one_text_of_lines_are_read_as_lines() -> None:
+    doc = minimal(ingredients="1 cup white sugar\n\n  2 tbsp butter \n", sentences=[]) | {"instructions": ["Mix."]}
+    r = recipe_from_dict(doc)
+    assert [i.text for i in r.ingredients] == ["1 cup white sugar", "2 tbsp butter"]
+    assert len(set(r.ingredient_ids)) == 2
+    with pytest.raises(CorpusError, match="'ingredients' to be a non-empty list"):
+        recipe_from_dict(minimal(ingredients=" \n "))
+
+
+def test_a_sentence_note_is_accepted_and_a_recipe_may_be_all_human() -> None:
+    doc = minimal(
+        sentences=[
+            {"text": "Heat the oil in a skillet.", "actions": ["human()"], "note": "the stove is not the oven"},
+            {"text": "Fry the onions.", "actions": ["human()"]},
+        ]
+    )
+    r = recipe_from_dict(doc, "tiny.json")
+    validate(r)
+    assert r.labelled and [s.actions for s in r.sentences] == [(Action(Kind.HUMAN),), (Action(Kind.HUMAN),)]
+    assert r.gold_states()[-1].asked == 2

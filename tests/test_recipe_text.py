@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from bakebot.corpus import corpus_files, load_recipe
 from bakebot.errors import RecipeReadError
 from bakebot.recipe import Recipe, read_recipe, read_text
+from bakebot.recipe.text import _is_group_header
 
 FIXTURES = Path(__file__).parent / "fixtures" / "recipes"
 
@@ -62,7 +63,9 @@ def _as_text(title: str, lines: list[str], steps: tuple[str, ...]) -> str:
 
 
 def _squash(texts: Iterable[str]) -> list[str]:
-    return [s for s in (re.sub(r"\s+", " ", t).strip() for t in texts) if s]
+    """The lines with their spacing normalised and a leading list mark ("▢ 1 cup water", as some
+    pages print a checkbox before each ingredient) dropped, as the plain-text reader drops it."""
+    return [s for s in (re.sub(r"\s+", " ", re.sub(r"^\s*[-*•·–—▢□◦]\s*", "", t)).strip() for t in texts) if s]
 
 
 def test_round_trip_over_the_corpus(corpus_root: Path) -> None:
@@ -75,7 +78,8 @@ def test_round_trip_over_the_corpus(corpus_root: Path) -> None:
         lines = [i.text for i in c.ingredients]
         r = read_text(_as_text(c.title, lines, c.instructions), str(f))
         assert r.title == c.title, f
-        assert _squash(r.ingredient_lines) == _squash(lines), f
+        # a group header among the lines ("For the Yogurt Ranch:") becomes a group, not a line
+        assert _squash(r.ingredient_lines) == [x for x in _squash(lines) if not _is_group_header(x)], f
         assert _squash(r.steps) == _squash(c.instructions), f
         checked += 1
     assert checked >= 100

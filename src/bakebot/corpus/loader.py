@@ -171,8 +171,11 @@ _ID_RE = re.compile(r"^[a-z0-9]+(?:-[a-z0-9]+)*$")
 
 
 def _ingredients(value: Any, name: str) -> tuple[Ingredient, ...]:
+    if isinstance(value, str):
+        # Some unlabelled files hold the ingredient list as one text of lines, as a page gave it.
+        value = [line.strip() for line in value.splitlines() if line.strip()]
     if not isinstance(value, list) or not value:
-        raise CorpusError(name, "expected 'ingredients' to be a non-empty list")
+        raise CorpusError(name, "expected 'ingredients' to be a non-empty list (or a text of lines)")
     out: list[Ingredient] = []
     seen: set[str] = set()
     for n, item in enumerate(value, 1):
