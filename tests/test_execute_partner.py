@@ -9,7 +9,8 @@ import pytest
 from typer.testing import CliRunner
 
 from bakebot.cli import app
-from bakebot.execute.session import RunOptions, prepare
+from bakebot.execute.report import StepOutcome, StopReason
+from bakebot.execute.run import RunOptions, cook
 from bakebot.pipeline import action_plan
 from bakebot.plan import ScriptedPartner
 
@@ -41,25 +42,27 @@ def recipe(tmp_path: Path) -> Path:
 
 def test_scripted_partner_does_the_unsupported_step(recipe: Path) -> None:
     partner = ScriptedPartner(["done"])
-    report = prepare(action_plan(recipe, gold=True), RunOptions(), partner).run()
+    report = cook(action_plan(recipe, gold=True), RunOptions(), partner=partner)
     assert report.finished, report.reason
-    assert [s.outcome for s in report.steps].count("human") == 1
+    assert [s.outcome for s in report.steps].count(StepOutcome.HUMAN) == 1
     assert len(partner.requests) == 1 and "Chop the walnuts" in partner.requests[0]
     assert report.final_world["contents"]["pan"] == ["butter", "sugar", "walnuts"]
 
 
 def test_a_refusing_partner_stops_the_run_cleanly(recipe: Path, tmp_path: Path) -> None:
-    report = prepare(action_plan(recipe, gold=True), RunOptions(), ScriptedPartner(["abort"])).run()
-    assert not report.finished and "abort" in report.reason and report.steps[-1].outcome == "stopped"
+    report = cook(action_plan(recipe, gold=True), RunOptions(), partner=ScriptedPartner(["abort"]))
+    assert report.outcome is StopReason.PARTNER_REFUSED and "abort" in report.reason
+    assert report.steps[-1].outcome is StepOutcome.STOPPED
     out = tmp_path / "run"
     result = CliRunner().invoke(app, ["run", str(recipe), "--gold", "--out", str(out)], input="abort\n")
     assert result.exit_code == 1, result.output
     saved = json.loads((out / "report.json").read_text())
-    assert saved["outcome"] == "stopped" and "abort" in saved["reason"]
+    assert saved["outcome"] == "partner-refused" and "abort" in saved["reason"]
+    assert saved["steps"][-1]["outcome"] == "stopped"
     assert saved["human_requests"][0]["answer"] == "abort"
 
 
 def test_the_partner_asked_again_on_retry(recipe: Path) -> None:
     partner = ScriptedPartner(["retry", "done"])
-    report = prepare(action_plan(recipe, gold=True), RunOptions(), partner).run()
+    report = cook(action_plan(recipe, gold=True), RunOptions(), partner=partner)
     assert report.finished and len(partner.requests) == 2

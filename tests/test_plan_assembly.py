@@ -1,4 +1,4 @@
-"""Plan assembly, profiles, symbolic validation and the state machine."""
+"""Plan assembly, profiles, symbolic validation and the pictures of a plan."""
 
 from __future__ import annotations
 
@@ -11,7 +11,6 @@ from bakebot.errors import ConfigError, PlanError
 from bakebot.kitchen import ActionPlan, SentenceActions, parse_actions
 from bakebot.plan import assemble, known_profiles, load_profile
 from bakebot.plan.bench import bench_planner, demo_action_plan
-from bakebot.plan.machine import ABORTED, DONE, state_names, to_machine
 from bakebot.plan.motions import plan_motions
 from bakebot.plan.render import draw_png, to_dot
 
@@ -85,33 +84,19 @@ def test_pouring_twice_and_greasing_a_full_pan_are_refused() -> None:
     assert assemble(full, "paper").problem() is None  # the human greases: nothing to check
 
 
-def test_the_state_machine_walks_the_plan() -> None:
-    plan = assemble(demo_action_plan(), "paper")
-    machine = to_machine(plan)
-    assert machine.state == "01-pour-butter"
-    machine.advance()
-    machine.retry()
-    assert machine.state == "02-mix"
-    for _ in range(len(plan) - 1):
-        machine.advance()
-    assert machine.state == DONE
-    other = to_machine(plan)
-    other.abort()
-    assert other.state == ABORTED
-
-
-def test_the_state_machine_nests_motion_primitives() -> None:
+def test_dot_draws_the_steps_in_order_with_their_motion_primitives() -> None:
     plan = assemble(demo_action_plan(), "paper")
     motions = {p.step.index: p.motions for p in plan_motions(plan)}
-    names = state_names(plan, motions)
-    assert names[:2] == ["01-pour-butter.01-detect-objects", "01-pour-butter.02-grasp-bowl"]
-    machine = to_machine(plan, motions=motions)
-    for name in names[1:]:
-        machine.advance()
-        assert machine.state == name
     dot = to_dot(plan, motions)
     assert dot.startswith('digraph "Afghan Biscuits"') and "(shake-bowl left bowl-sugar p12)" in dot
     assert dot.count("subgraph") == len(plan)
+    assert '"01-pour-butter.01" [shape=box, label="(detect-objects table)"];' in dot
+    edges = [line for line in dot.splitlines() if "->" in line and line.startswith("  \"")]
+    first_step_edge = f'"01-pour-butter.{len(motions[1]):02d}" -> "02-mix.01"'
+    assert any(first_step_edge in e for e in edges)
+    assert edges[-1].endswith('-> "done";')
+    plain = to_dot(plan)
+    assert '"01-pour-butter" -> "02-mix";' in plain and "subgraph" not in plain
 
 
 def test_png(tmp_path: Path) -> None:

@@ -10,7 +10,7 @@ import pytest
 from bakebot.pipeline import gold_action_plan
 from bakebot.plan import PyperplanPlanner, assemble
 from bakebot.plan.motions import plan_motions
-from bakebot.plan.vocabulary import observable
+from bakebot.vocabulary import observable
 
 #: predicates of the robot's own bookkeeping that baking-level effects do not track
 _BOOKKEEPING = {"objects-detected", "handle-located"}
@@ -33,11 +33,12 @@ def test_every_dev_recipe_plans_with_both_profiles(corpus_root: Path) -> None:
         for profile in ("paper", "extended"):
             plan = assemble(ap, profile).validate()
             planned = plan_motions(plan, planner)
-            symbolic = plan.symbolic_states()
             assert len(planned) == len(plan.steps)
-            for k, p in enumerate(planned):
+            symbolic = plan.initial_predicates()
+            for p in planned:
                 assert p.step.goal <= p.after, f"{path.name} {profile}: step {p.step.index} misses its goal"
-                want = {a for a in observable(symbolic[k + 1]) if a[0] not in _BOOKKEEPING}
+                symbolic = p.step.after(symbolic)
+                want = {a for a in observable(symbolic) if a[0] not in _BOOKKEEPING}
                 got = {a for a in observable(p.after) if a[0] not in _BOOKKEEPING}
                 assert got == want, f"{path.name} {profile} step {p.step.index}: {sorted(got ^ want)}"
                 if not p.step.is_human:

@@ -10,7 +10,7 @@ from bakebot.errors import PlanError
 from bakebot.plan import MotionStep, PyperplanPlanner, effects, initial_predicates, objects_for, simulate
 from bakebot.plan.motion import domain_text, operator_names, problem_text, relevant_objects
 from bakebot.plan.primitives import PRIMITIVES
-from bakebot.plan.vocabulary import OBSERVABLE, OPERATORS, OUTCOMES, PREDICATES, REST, bowl, parse_atom
+from bakebot.vocabulary import OBSERVABLE, OPERATORS, OUTCOMES, PREDICATES, REST, bowl, parse_atom
 
 IDS = ("butter", "flour")
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from bakebot.errors import ConfigError
-from bakebot.plan import PartnerAnswer, ScriptedPartner, TerminalPartner, auto_partner
+from bakebot.plan import AutoPartner, PartnerAnswer, ScriptedPartner, TerminalPartner
 from bakebot.plan import partner as partner_module
 from bakebot.plan.partner import parse_answer, speak
 
@@ -58,7 +58,7 @@ def test_scripted_and_auto_partners() -> None:
         scripted.ask("c")
     with pytest.raises(ConfigError, match="not one of done, retry, abort"):
         ScriptedPartner(["perhaps"])
-    auto = auto_partner()
+    auto = AutoPartner()
     assert auto.ask("x") is PartnerAnswer.DONE and auto.requests == ["x"]
 
 

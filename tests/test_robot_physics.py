@@ -2,17 +2,19 @@
 
 from __future__ import annotations
 
+import json
 import random
 from collections import Counter
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from bakebot.plan.vocabulary import ARMS, LOCATIONS, OBSERVABLE, OPERATORS, POSITIONS, bowl
 from bakebot.robot import World, load_durations
 from bakebot.robot.faults import EFFECTS
 from bakebot.robot.interface import Status
 from bakebot.robot.world import assist, disturb, predicates, transition
+from bakebot.serialise import from_data, to_data
+from bakebot.vocabulary import ARMS, LOCATIONS, OBSERVABLE, OPERATORS, POSITIONS, bowl
 
 INGREDIENTS = ("butter", "sugar", "flour")
 OBJECTS = {
@@ -56,7 +58,7 @@ def test_physics_conserves_ingredients_and_time_only_moves_on(
             world = disturb(world, events[n % len(events)], 1.0)
         assert everything(world) == Counter(INGREDIENTS)  # nothing appears, nothing vanishes
         assert {a[0] for a in predicates(world)} <= OBSERVABLE
-        assert World.from_json(world.to_json()) == world
+        assert from_data(World, json.loads(json.dumps(to_data(world)))) == world
 
 
 def test_unknown_objects_and_wrong_arity_are_failures_not_crashes() -> None:

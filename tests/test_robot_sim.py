@@ -3,16 +3,18 @@
 from __future__ import annotations
 
 import random
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import pytest
 
 from bakebot.errors import ConfigError
-from bakebot.plan.vocabulary import OBSERVABLE, OUTCOMES
 from bakebot.robot import FaultInjector, SimulatedRobot, Status, World, load_durations, load_fault_profile
 from bakebot.robot.faults import FaultProfile, FaultSpec
-from bakebot.robot.interface import Detection, Robot
-from bakebot.robot.layout import GRASP_POSITIONS, Placement, free_positions, grasp_problem, grid_layout
+from bakebot.robot.interface import DetectedObject, Detection, Disturbable, Outcome, Robot
+from bakebot.robot.layout import Placement, free_positions, grasp_problem, grid_layout
 from bakebot.robot.perception import merge, name_clusters, perceive
+from bakebot.vocabulary import GRASP_POSITIONS, OBSERVABLE, OUTCOMES
 
 POUR = [
     ("detect-objects", ("table",)),
@@ -126,6 +128,65 @@ def test_fault_injector_minor_and_serious() -> None:
     out = inj.execute(*POUR[4])
     assert out.status is Status.FAULT and robot.world.lost == ("butter",)
     assert robot.world.content("mixing-bowl") == ()
+
+
+def test_the_robot_chooses_grasp_positions_from_what_it_saw() -> None:
+    robot = SimulatedRobot(["butter", "sugar", "flour", "cocoa", "cornflakes"], seed=0)
+    seen = robot.perceive()
+    assert "mixing-bowl" in {o.name for o in seen}
+    free = robot.grasp_positions("mixing-bowl", seen)
+    assert free and set(free) <= set(GRASP_POSITIONS)
+    assert list(free) == sorted(free, key=GRASP_POSITIONS.index)  # in the order they are tried
+    assert robot.grasp_positions("mixing-bowl", ()) == ("6",)  # not seen: the side facing the robot
+
+
+class _PlainRobot:
+    """A robot with no simulated world to disturb: every motion succeeds in one minute."""
+
+    def __init__(self) -> None:
+        self.minutes = 0.0
+
+    def perceive(self) -> tuple[DetectedObject, ...]:
+        return ()
+
+    def predicates(self) -> frozenset[tuple[str, ...]]:
+        return frozenset()
+
+    def execute(self, operator: str, args: tuple[str, ...], params: Mapping[str, Any] | None = None) -> Outcome:
+        self.minutes += 1.0
+        return Outcome(Status.SUCCESS, 1.0)
+
+    def clock(self) -> float:
+        return self.minutes
+
+    def assisted(self, goal: frozenset[tuple[str, ...]], minutes: float) -> None:
+        self.minutes += minutes
+
+    def grasp_positions(self, item: str, seen: Sequence[DetectedObject]) -> tuple[str, ...]:
+        return ("6",)
+
+    def snapshot(self) -> dict[str, Any]:
+        return {"minutes": self.minutes}
+
+    def restore(self, data: Mapping[str, Any]) -> None:
+        self.minutes = float(data["minutes"])
+
+    def describe_world(self) -> dict[str, Any]:
+        return {}
+
+
+def test_the_fault_injector_wraps_any_robot() -> None:
+    plain = _PlainRobot()
+    assert isinstance(plain, Robot) and not isinstance(plain, Disturbable)
+    always = FaultProfile("test", (FaultSpec("slip", "minor", ("grasp-*",), 1.0),))
+    inj = FaultInjector(plain, always, seed=0)
+    out = inj.execute("grasp-rim", ("left", "mixing-bowl"))
+    assert out.status is Status.FAILURE and out.cause == "slip" and plain.minutes == 0.0  # the motion did not run
+    assert inj.execute("release-rim", ("left", "mixing-bowl")).ok and plain.minutes == 1.0
+    snap = inj.snapshot()
+    again = FaultInjector(_PlainRobot(), always, seed=5)
+    again.restore(snap)
+    assert again.clock() == 1.0 and again.snapshot() == snap
 
 
 def test_fault_draws_depend_only_on_the_seed() -> None:

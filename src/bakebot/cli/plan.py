@@ -22,14 +22,15 @@ def plan_cmd(
     recipe: Annotated[Path, typer.Argument(help="a recipe file (corpus JSON, plain text or saved page)")],
     profile: Annotated[str, typer.Option(help="capability profile: paper, extended or a .json file")] = "paper",
     as_json: Annotated[bool, typer.Option("--json", help="print the plan as JSON")] = False,
-    dot: Annotated[Path | None, typer.Option(help="write the state machine as Graphviz text")] = None,
-    png: Annotated[Path | None, typer.Option(help="draw the state machine as a PNG")] = None,
+    dot: Annotated[Path | None, typer.Option(help="write the plan's steps as Graphviz text")] = None,
+    png: Annotated[Path | None, typer.Option(help="draw the plan's steps as a PNG")] = None,
     gold: Annotated[
         bool, typer.Option("--gold", help="use a corpus file's gold actions instead of the language model")
     ] = False,
+    model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
 ) -> None:
     """Assemble, check and motion-plan a recipe's baking plan."""
-    plan = assemble(action_plan(recipe, gold=gold), profile)
+    plan = assemble(action_plan(recipe, model=model, gold=gold), profile)
     planned = plan_motions(plan)
     data = report(plan, planned)
     if dot is not None:

@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 from types import FrameType
-from typing import Annotated, Any
+from typing import Annotated
 
 import typer
 from rich.console import Console
@@ -16,19 +16,19 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 from rich.table import Table
 
 from bakebot.errors import BakebotError
-from bakebot.execute import checkpoint as ckpt
-from bakebot.execute import planning as P
-from bakebot.execute.events import Event, Observer
-from bakebot.execute.report import RunReport
-from bakebot.execute.session import RunOptions, baking_plan, prepare, read_options, resume
-from bakebot.execute.timeline import Timeline
+from bakebot.execute.events import Event, EventKind, Observer
+from bakebot.execute.report import RunReport, StepOutcome, StopReason
+from bakebot.execute.run import REPORT, Run, RunOptions, resume, start
+from bakebot.execute.timeline import TIMELINE, Timeline
 from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, TrialSummary, compare, trials
-from bakebot.kitchen import format_actions
+from bakebot.kitchen import ActionPlan, format_actions
+from bakebot.plan import BakingPlan, Partner, PartnerAnswer
 from bakebot.robot.world import World
 
-REPORT = "report.json"
 LOW_P = 0.5  # sentences the model is less sure of are marked
-TIMELINE = "timeline.png"
+#: exit statuses of a run cut off by Ctrl-C (SIGINT) and by SIGTERM: 128 + the signal's number
+EXIT_INTERRUPTED = 128 + signal.SIGINT
+EXIT_TERMINATED = 128 + signal.SIGTERM
 
 
 def register(app: typer.Typer) -> None:
@@ -56,15 +56,15 @@ class LiveProgress(Observer):
         self.progress.stop()
 
     def notify(self, event: Event) -> None:
-        if event.kind == "step-start":
+        if event.kind is EventKind.STEP_START:
             self.step = f"{event.step}. {event.data.get('action', '')}"
             self.progress.update(self.task, description=self.step, motion="", clock=event.clock)
-        elif event.kind == "motion":
+        elif event.kind is EventKind.MOTION:
             status = "" if event.data["status"] == "success" else f" [red]{event.data['status']}[/red]"
             self.progress.update(self.task, motion=f"{event.data['operator']}{status}", clock=event.clock)
-        elif event.kind == "human":
+        elif event.kind is EventKind.HUMAN:
             self.progress.update(self.task, motion=f"[yellow]partner: {event.data['answer']}[/yellow]")
-        elif event.kind == "step-end":
+        elif event.kind is EventKind.STEP_END:
             self.progress.advance(self.task)
             self.progress.update(self.task, clock=event.clock)
 
@@ -76,18 +76,18 @@ class Pacer(Observer):
         self.seconds = seconds
 
     def notify(self, event: Event) -> None:
-        if event.kind == "motion":
+        if event.kind is EventKind.MOTION:
             time.sleep(self.seconds)
 
 
 class PausingPartner:
     """A partner that stops the live progress bar while the person reads and answers."""
 
-    def __init__(self, partner: Any, live: LiveProgress) -> None:
+    def __init__(self, partner: Partner, live: LiveProgress) -> None:
         self.partner = partner
         self.live = live
 
-    def ask(self, request: str) -> Any:
+    def ask(self, request: str) -> PartnerAnswer:
         self.live.progress.stop()
         try:
             return self.partner.ask(request)
@@ -95,7 +95,7 @@ class PausingPartner:
             self.live.progress.start()
 
 
-def _partner(name: str, as_json: bool) -> Any:
+def _partner(name: str, as_json: bool) -> Partner:
     from bakebot.plan import AutoPartner, TerminalPartner
 
     if name == "auto":
@@ -105,15 +105,15 @@ def _partner(name: str, as_json: bool) -> Any:
     raise BakebotError(f"unknown partner {name!r}; expected terminal or auto")
 
 
-def _action_plan(recipe: str, gold: bool) -> Any:
+def _action_plan(recipe: str, gold: bool, model: Path | None) -> ActionPlan:
     from bakebot.pipeline import action_plan
 
     if not Path(recipe).is_file():
         raise BakebotError(f"no recipe file {recipe}; expected a recipe (.json, .txt or a saved page)")
-    return action_plan(recipe, gold=gold)
+    return action_plan(recipe, model=model, gold=gold)
 
 
-def _show_kitchen(console: Console, action_plan: Any, plan: Any) -> None:
+def _show_kitchen(console: Console, action_plan: ActionPlan, plan: BakingPlan) -> None:
     table = Table(title=f"{action_plan.title}: the kitchen", show_lines=False)
     for col in ("item", "ingredient id", "x (m)", "y (m)", "radius (m)", "holds"):
         table.add_column(col)
@@ -133,15 +133,13 @@ def _show_kitchen(console: Console, action_plan: Any, plan: Any) -> None:
     steps = Table(title="the plan: baking primitives")
     for col in ("#", "primitive", "sentence"):
         steps.add_column(col)
-    for step in P.steps_of(plan):
-        d = P.describe(step)
-        steps.add_row(str(d["index"]), d["action"] + (" (partner)" if P.is_user_interaction(step) else ""),
-                      d["sentence"][:70])
+    for step in plan.steps:
+        steps.add_row(str(step.index), step.label() + (" (partner)" if step.is_human else ""), step.sentence[:70])
     console.print(steps)
 
 
 class _Terminated(KeyboardInterrupt):
-    pass
+    """SIGTERM, turned into an interrupt so the run stops as it does on Ctrl-C."""
 
 
 def _on_sigterm(signum: int, frame: FrameType | None) -> None:
@@ -163,71 +161,79 @@ def run_cmd(
     resume_dir: Annotated[
         Path | None, typer.Option("--resume", help="continue the interrupted run in this folder")
     ] = None,
+    force: bool = typer.Option(False, "--force", help="replace a finished run in the --out folder"),
     as_json: bool = typer.Option(False, "--json", help="print the report as JSON"),
     gold: bool = typer.Option(False, "--gold", help="use the recipe's gold actions instead of the language model"),
+    model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
     pace: float = typer.Option(0.0, help="real seconds to pause after each motion primitive (for watching)"),
 ) -> None:
     """Cook RECIPE on the simulated robot; exit 0 when the dish is done, 1 when the run stopped."""
     err = Console(stderr=True)
     try:
         if resume_dir is not None:
-            options = read_options(resume_dir)
-            run_dir = resume_dir
-            action_plan = _action_plan(options.recipe, options.gold)
+            run = resume(resume_dir)
         else:
             if not recipe:
                 raise BakebotError("expected a RECIPE file, or --resume RUN_DIR")
             options = RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed,
                                  recipe=str(Path(recipe).resolve()), gold=gold, partner=partner or "terminal")
-            action_plan = _action_plan(recipe, gold)
-            run_dir = out if out is not None else Path("runs") / f"{Path(recipe).stem}-{seed}"
-            for stale in (ckpt.CHECKPOINT, REPORT, TIMELINE):
-                (run_dir / stale).unlink(missing_ok=True)
-        the_partner = _partner(partner or options.partner, as_json)
-        plan = baking_plan(action_plan, options.profile).validate()
+            action_plan = _action_plan(recipe, gold, model)
+            run = start(action_plan, options, out if out is not None else Path("runs") / f"{Path(recipe).stem}-{seed}",
+                        force=force)
+    except BakebotError as e:
+        err.print(f"bakebot: {e}", markup=False, highlight=False, soft_wrap=True)
+        raise typer.Exit(2) from None
+    with run:
+        _cook(run, partner, as_json, pace, err)
+
+
+def _cook(run: Run, partner: str | None, as_json: bool, pace: float, err: Console) -> None:
+    run_dir = run.run_dir
+    assert run_dir is not None
+    try:
+        the_partner = _partner(partner or run.options.partner, as_json)
     except BakebotError as e:
         err.print(f"bakebot: {e}", markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(2) from None
     console = Console(stderr=as_json)
     if not as_json:
-        _show_kitchen(console, action_plan, plan)
-    live = LiveProgress(Console(stderr=True), len(P.steps_of(plan)))
-    the_partner = PausingPartner(the_partner, live)
-    observers: list[Observer] = [live] + ([Pacer(pace)] if pace > 0 else [])
-    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+        _show_kitchen(console, run.action_plan, run.plan)
+    live = LiveProgress(Console(stderr=True), len(run.plan.steps))
+    timeline = Timeline(run.log)
+    observers: list[Observer] = [live] + ([Pacer(pace)] if pace > 0 else []) + [timeline]
+    live.progress.update(live.task, completed=run.position)
+    terminated: list[bool] = []
+
+    def on_sigterm(signum: int, frame: FrameType | None) -> None:
+        terminated.append(True)
+        _on_sigterm(signum, frame)
+
+    previous = signal.signal(signal.SIGTERM, on_sigterm)
     try:
-        if resume_dir is not None:
-            executor = resume(action_plan, run_dir, the_partner, observers)
-        else:
-            executor = prepare(action_plan, options, the_partner, observers, run_dir, plan=plan)
-        timeline = Timeline(executor.log)
-        executor.observers.append(timeline)
-        live.progress.update(live.task, completed=executor.position)
         with live:
-            report = executor.run()
-    except KeyboardInterrupt:
-        err.print(f"bakebot: interrupted; the run folder {run_dir} is resumable:\n"
-                  f"  bakebot run --resume {run_dir}", markup=False, highlight=False)
-        raise typer.Exit(130) from None
+            report = run.cook(PausingPartner(the_partner, live), observers)
     except BakebotError as e:
         err.print(f"bakebot: {e}", markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(2) from None
     finally:
         signal.signal(signal.SIGTERM, previous)
+    if report.outcome is StopReason.SIGNAL:
+        err.print(f"bakebot: {'terminated' if terminated else 'interrupted'}; the run folder {run_dir} is "
+                  f"resumable:\n  bakebot run --resume {run_dir}", markup=False, highlight=False)
+        raise typer.Exit(EXIT_TERMINATED if terminated else EXIT_INTERRUPTED)
     _finish(report, timeline, run_dir, console, as_json)
     raise typer.Exit(0 if report.finished else 1)
 
 
 def _finish(report: RunReport, timeline: Timeline, run_dir: Path, console: Console, as_json: bool) -> None:
-    ckpt.write_json_atomic(run_dir / REPORT, report.to_json())
     timeline.draw(run_dir / TIMELINE, title=f"{report.title} (seed {report.seed})")
     if as_json:
         sys.stdout.write(json.dumps(report.to_json(), indent=1, sort_keys=True) + "\n")
         return
-    human = sum(1 for s in report.steps if s.outcome == "human")
-    retries = sum(max(0, s.tries - 1) for s in report.steps)
+    human = sum(1 for s in report.steps if s.outcome is StepOutcome.HUMAN)
+    retries = sum(s.retries for s in report.steps)
     console.print(
-        f"{report.title}: {report.outcome} after {report.minutes:.1f} simulated minutes - {report.reason}\n"
+        f"{report.title}: {report.outcome.value} after {report.minutes:.1f} simulated minutes - {report.reason}\n"
         f"  {len(report.steps)} baking primitives, {retries} replans, {len(report.faults)} faults, "
         f"{human} done by the partner\n  report: {run_dir / REPORT}  timeline: {run_dir / TIMELINE}",
         markup=False, highlight=False,
@@ -244,13 +250,15 @@ def trials_cmd(
     processes: int = typer.Option(2, help="parallel processes"),
     as_json: bool = typer.Option(False, "--json", help="print the figures as JSON"),
     compare_all: bool = typer.Option(False, "--compare", help="run the same seeds under every recovery policy"),
+    gold: bool = typer.Option(False, "--gold", help="use the recipe's gold actions instead of the language model"),
+    model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
 ) -> None:
     """Run RECIPE many times on the simulated robot and compare with the paper's 27 trials."""
     try:
         if n < 1:
             raise BakebotError(f"-n must be at least 1; got {n}")
         RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed)
-        plan = _action_plan(recipe, gold=True)
+        plan = _action_plan(recipe, gold, model)
         if compare_all:
             summaries = compare(plan, n, faults, seed, profile, processes=processes)
         else:

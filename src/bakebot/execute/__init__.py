@@ -7,8 +7,11 @@
   out a grasp position that failed, and ask the partner to redo a step after a serious
   fault or when the tries run out).
 * :mod:`~bakebot.execute.events`: events and the observers attached from outside.
-* :mod:`~bakebot.execute.checkpoint`: atomic checkpoints; :mod:`~bakebot.execute.session`
-  builds and resumes a run; :mod:`~bakebot.execute.trials` repeats one recipe many times.
+* :mod:`~bakebot.execute.run`: the run as one library call, :func:`cook` (or
+  :func:`start` / :func:`resume` and :meth:`Run.cook`): the plan assembled once, the robot
+  built by name or factory with its faults, the run folder locked, run.json, report.json.
+* :mod:`~bakebot.execute.checkpoint`: atomic checkpoints; :mod:`~bakebot.execute.trials`
+  repeats one recipe many times.
 * :mod:`~bakebot.execute.report` and :mod:`~bakebot.execute.timeline`: what a run leaves.
 
 Choices where the paper is silent: a grasp position is chosen at planning time among
@@ -18,11 +21,11 @@ rest of the primitive, a position at which a grasp failed at run time. Tries are
 at four plans per baking primitive. The partner takes five simulated minutes per step.
 """
 
-from bakebot.execute.events import Callback, Event, EventLog, Observer
+from bakebot.execute.events import Callback, Event, EventKind, EventLog, Observer
 from bakebot.execute.executor import Executor
 from bakebot.execute.policy import FULL, PAPER, POLICIES, Policy, get_policy
-from bakebot.execute.report import RunReport, StepRecord
-from bakebot.execute.session import RunOptions, prepare, resume
+from bakebot.execute.report import RunReport, StepOutcome, StepRecord, StopReason
+from bakebot.execute.run import Run, RunOptions, cook, resume, start
 from bakebot.execute.trials import TrialSummary, run_trials, summarise, trials
 
 __all__ = [
@@ -31,18 +34,23 @@ __all__ = [
     "POLICIES",
     "Callback",
     "Event",
+    "EventKind",
     "EventLog",
     "Executor",
     "Observer",
     "Policy",
+    "Run",
     "RunOptions",
     "RunReport",
+    "StepOutcome",
     "StepRecord",
+    "StopReason",
     "TrialSummary",
+    "cook",
     "get_policy",
-    "prepare",
     "resume",
     "run_trials",
+    "start",
     "summarise",
     "trials",
 ]

@@ -8,30 +8,37 @@ runs with one seed give identical logs.
 
 from __future__ import annotations
 
+import enum
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 
+class EventKind(enum.Enum):
+    """What an event says happened."""
+
+    RUN_START = "run-start"
+    STEP_START = "step-start"
+    #: motion primitives planned
+    PLAN = "plan"
+    #: one motion primitive ran
+    MOTION = "motion"
+    REPLAN = "replan"
+    #: the partner was asked
+    HUMAN = "human"
+    STEP_END = "step-end"
+    CHECKPOINT = "checkpoint"
+    RUN_END = "run-end"
+
+
 @dataclass(frozen=True, slots=True)
 class Event:
-    """One thing that happened: its kind, the baking primitive it belongs to, the simulated clock.
+    """One thing that happened: its kind, the baking primitive it belongs to, the simulated clock."""
 
-    Kinds: ``run-start``, ``step-start``, ``plan`` (motion primitives planned), ``motion``
-    (one motion primitive ran), ``replan``, ``human`` (the partner was asked),
-    ``step-end``, ``checkpoint``, ``run-end``.
-    """
-
-    kind: str
+    kind: EventKind
     step: int | None
     clock: float
     data: dict[str, Any] = field(default_factory=dict)
-
-    def to_json(self) -> dict[str, Any]:
-        return {"kind": self.kind, "step": self.step, "clock": self.clock, "data": self.data}
-
-    @classmethod
-    def from_json(cls, d: dict[str, Any]) -> Event:
-        return cls(d["kind"], d["step"], d["clock"], dict(d["data"]))
 
 
 class Observer:
@@ -54,7 +61,7 @@ class EventLog(Observer):
 class Callback(Observer):
     """Calls a function with each event."""
 
-    def __init__(self, fn: Any) -> None:
+    def __init__(self, fn: Callable[[Event], object]) -> None:
         self.fn = fn
 
     def notify(self, event: Event) -> None:

@@ -20,15 +20,15 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from bakebot.errors import BakebotError, PlanError
-from bakebot.execute import checkpoint as ckpt
-from bakebot.execute import planning as P
-from bakebot.execute.events import Event, Observer
+from bakebot.errors import PlanError
+from bakebot.execute import checkpoint
+from bakebot.execute.events import Event, EventKind, Observer
 from bakebot.execute.policy import Policy
-from bakebot.execute.report import DONE, HUMAN, STOPPED, RunReport, StepRecord
-from bakebot.plan import BakingPlan, MotionPlanner, Partner
-from bakebot.robot.interface import Atom, Robot, Status
-from bakebot.robot.layout import GRASP_POSITIONS, MIXING_BOWL, Placement, free_positions
+from bakebot.execute.report import RunReport, StepOutcome, StepRecord, StopReason
+from bakebot.plan import BakingPlan, BakingStep, MotionPlanner, Partner, PartnerAnswer
+from bakebot.robot.interface import DetectedObject, Robot, Status
+from bakebot.serialise import from_data, to_data
+from bakebot.vocabulary import GRASP_POSITIONS, MIXING_BOWL, TABLE, Atom, position
 
 #: minutes the partner takes for a step (the simulated kitchen's assumption)
 HUMAN_MINUTES = 5.0
@@ -38,8 +38,7 @@ RETRY_ROUNDS = 2
 
 
 class Executor:
-    """Runs ``plan`` on ``robot``; ``objects`` maps every planning object to its type
-    (``vocabulary.objects_for``). Construct, then :meth:`run`; or :meth:`restore` a checkpoint first."""
+    """Runs ``plan`` on ``robot``. Construct, then :meth:`run`; or :meth:`restore` a checkpoint first."""
 
     def __init__(
         self,
@@ -48,7 +47,6 @@ class Executor:
         planner: MotionPlanner,
         partner: Partner,
         policy: Policy,
-        objects: Mapping[str, str],
         observers: Iterable[Observer] = (),
         run_dir: str | Path | None = None,
         seed: int = 0,
@@ -59,7 +57,6 @@ class Executor:
         self.planner = planner
         self.partner = partner
         self.policy = policy
-        self.objects = dict(objects)
         self.observers = list(observers)
         self.run_dir = Path(run_dir) if run_dir is not None else None
         self.seed = seed
@@ -69,82 +66,83 @@ class Executor:
         self.records: list[StepRecord] = []
         self.faults: list[dict[str, Any]] = []
         self.human_requests: list[dict[str, Any]] = []
-        self.outcome = ""
+        self.outcome: StopReason | None = None
         self.reason = ""
 
     # --- the run -----------------------------------------------------------------------
     def run(self) -> RunReport:
         """Run from the current position to the end of the plan, or until the run stops."""
-        steps = P.steps_of(self.plan)
+        steps = self.plan.steps
         if self.position == 0 and not self.log:
-            self._emit("run-start", None, {"steps": len(steps), "policy": self.policy.name, "seed": self.seed})
-        while self.position < len(steps) and not self.outcome:
-            step = steps[self.position]
-            record = self._run_step(step)
+            self._emit(EventKind.RUN_START, None, {"steps": len(steps), "policy": self.policy.name, "seed": self.seed})
+        while self.position < len(steps) and self.outcome is None:
+            record, stop = self._run_step(steps[self.position])
             self.records.append(record)
             self.position += 1
-            if record.outcome == STOPPED:
-                self.outcome, self.reason = STOPPED, record.reason
+            if stop is not None:
+                self.outcome, self.reason = stop, record.reason
             self._checkpoint()
-        if not self.outcome:
-            self.outcome = DONE
+        if self.outcome is None:
+            self.outcome = StopReason.DONE
             self.reason = "the dish is done"
         report = self.report()
-        self._emit("run-end", None, {"outcome": self.outcome, "reason": self.reason})
+        self._emit(EventKind.RUN_END, None, {"outcome": self.outcome.value, "reason": self.reason})
         return report
 
-    def report(self) -> RunReport:
-        snapshot = getattr(self.robot, "snapshot", None)
-        world = snapshot() if snapshot is not None else {}
+    def report(self, outcome: StopReason | None = None, reason: str = "") -> RunReport:
+        """The report of the run so far; ``outcome`` and ``reason`` override the run's own
+        (a run cut off by a signal ends with :attr:`StopReason.SIGNAL`)."""
         return RunReport(
-            title=P.title_of(self.plan),
+            title=self.plan.title,
             seed=self.seed,
             options=self.options,
-            plan=[P.describe(s) for s in P.steps_of(self.plan)],
+            plan=[s.summary() for s in self.plan.steps],
             steps=list(self.records),
-            outcome=self.outcome or STOPPED,
-            reason=self.reason,
+            outcome=outcome or self.outcome or StopReason.SIGNAL,
+            reason=reason or self.reason,
             minutes=round(self.robot.clock(), 3),
             faults=list(self.faults),
             human_requests=list(self.human_requests),
-            final_world=_world_of(world),
+            final_world=self.robot.describe_world(),
         )
 
     # --- one baking primitive ------------------------------------------------------------
-    def _run_step(self, step: Any) -> StepRecord:
-        index = P.index_of(step, self.position)
-        record = StepRecord(index, P.kind_of(step), P.action_text(step), P.sentence_of(step), self.robot.clock())
-        self._emit("step-start", index, P.describe(step))
-        goal = P.goal_of(step)
-        if P.is_user_interaction(step):
-            self._user_step(step, record)
-        else:
-            self._robot_step(step, record, goal)
+    def _run_step(self, step: BakingStep) -> tuple[StepRecord, StopReason | None]:
+        record = StepRecord(step.index, step.kind, step.label(), step.sentence, self.robot.clock())
+        self._emit(EventKind.STEP_START, step.index, step.summary())
+        stop = self._user_step(step, record) if step.is_human else self._robot_step(step, record)
         record.end = self.robot.clock()
-        self._emit("step-end", index, {"outcome": record.outcome, "tries": record.tries, "reason": record.reason})
-        return record
+        assert record.outcome is not None
+        self._emit(EventKind.STEP_END, step.index,
+                   {"outcome": record.outcome.value, "tries": record.tries, "reason": record.reason})
+        return record, stop
 
-    def _robot_step(self, step: Any, record: StepRecord, goal: frozenset[Atom]) -> None:
+    def _robot_step(self, step: BakingStep, record: StepRecord) -> StopReason | None:
+        """Run a robot primitive; the reason the run stops here, or None when it goes on."""
         for round_ in range(1 + RETRY_ROUNDS):
-            why = self._attempt(step, record, goal)
-            if why is None:
-                record.outcome = DONE
-                return
+            failed = self._attempt(step, record)
+            if failed is None:
+                record.outcome = StepOutcome.DONE
+                return None
+            stop, why = failed
             if not self.policy.ask_human:
-                record.outcome, record.reason = STOPPED, why
-                return
-            answer = self._ask(record, P.handover_request(step, why), why)
-            if answer == "done":
-                self.robot.assisted(goal, HUMAN_MINUTES)
-                record.outcome, record.reason = HUMAN, why
-                return
-            if answer != "retry" or round_ == RETRY_ROUNDS:
-                record.outcome = STOPPED
-                record.reason = f"the partner answered {answer} to the step the robot could not finish: {why}"
-                return
+                record.outcome, record.reason = StepOutcome.STOPPED, why
+                return stop
+            answer = self._ask(record, step.handover_request(why), why)
+            if answer is PartnerAnswer.DONE:
+                self.robot.assisted(step.goal, HUMAN_MINUTES)
+                record.outcome, record.reason = StepOutcome.HUMAN, why
+                return None
+            if answer is not PartnerAnswer.RETRY or round_ == RETRY_ROUNDS:
+                record.outcome = StepOutcome.STOPPED
+                record.reason = f"the partner answered {answer.value} to the step the robot could not finish: {why}"
+                return StopReason.PARTNER_REFUSED
+        raise AssertionError("unreachable: the last round returns")
 
-    def _attempt(self, step: Any, record: StepRecord, goal: frozenset[Atom]) -> str | None:
-        """Plan and run the primitive within the policy's tries; None when the goal holds, else why not."""
+    def _attempt(self, step: BakingStep, record: StepRecord) -> tuple[StopReason, str] | None:
+        """Plan and run the primitive within the policy's tries; None when the goal holds, else
+        why not (out of tries or a serious fault, and the reason in words)."""
+        goal = step.goal
         excluded: set[Atom] = set()
         #: outcomes the motion primitives run so far made true (the robot cannot report them)
         achieved: set[Atom] = set()
@@ -155,12 +153,12 @@ class Executor:
         while tries < self.policy.max_tries:
             tries += 1
             record.tries += 1
-            objects = self.robot.perceive() if P.at_table(self.robot.predicates()) else ()
+            seen = self.robot.perceive() if ("base-at", TABLE) in self.robot.predicates() else ()
             state = _one_grasp_each(self.robot.predicates() - excluded) | achieved
             if goal <= state:
                 return None
             try:
-                motions = P.solve(self.planner, state, goal, self.objects)
+                motions = self.planner.solve(state, goal, self.plan.objects)
             except PlanError as e:
                 last = f"no motion plan: {e}"
                 self._failure(record, {"status": "plan", "reason": last})
@@ -169,21 +167,21 @@ class Executor:
                 continue
             if tries > 1:
                 record.replans += 1
-            self._emit("plan", record.index, {"try": record.tries, "motions": [P.motion_text(m) for m in motions]})
+            self._emit(EventKind.PLAN, record.index, {"try": record.tries, "motions": [m.call() for m in motions]})
             failed = False
             for motion in motions:
-                operator, args = P.motion_parts(motion)
-                params = self._parameters(step, operator, args, objects, failed_rim)
+                operator, args = motion.operator, motion.args
+                params = self._parameters(step, operator, seen, failed_rim)
                 out = self.robot.execute(operator, args, params)
                 record.motions += 1
                 self._emit(
-                    "motion",
+                    EventKind.MOTION,
                     record.index,
                     {"operator": operator, "args": list(args), "params": dict(params), "status": out.status.value,
                      "minutes": out.minutes, "reason": out.reason, "cause": out.cause},
                 )
                 if out.ok:
-                    achieved |= P.outcomes_of(motion)
+                    achieved |= motion.outcomes()
                     continue
                 entry = {"status": out.status.value, "operator": operator, "args": list(args), "reason": out.reason,
                          "cause": out.cause, "clock": self.robot.clock(), "step": record.index}
@@ -206,23 +204,23 @@ class Executor:
                 last = "the motion primitives ran but the goal does not hold"
                 self._failure(record, {"status": "goal", "reason": last, "clock": self.robot.clock()})
             if failed:
-                self._emit("replan", record.index, {"after": last, "try": record.tries})
-        return f"serious fault: {serious}" if serious else f"gave up after {tries} tries: {last}"
+                self._emit(EventKind.REPLAN, record.index, {"after": last, "try": record.tries})
+        if serious:
+            return StopReason.SERIOUS_FAULT, f"serious fault: {serious}"
+        return StopReason.OUT_OF_TRIES, f"gave up after {tries} tries: {last}"
 
     def _parameters(
-        self, step: Any, operator: str, args: tuple[str, ...], objects: Sequence[Any], failed_rim: set[str]
+        self, step: BakingStep, operator: str, seen: Sequence[DetectedObject], failed_rim: set[str]
     ) -> dict[str, Any]:
         params: dict[str, Any] = {}
-        number = P.number_of(step)
+        number = step.number
         if operator == "set-oven" and number is not None:
             params["temperature"] = number
         if operator in ("bake-pan", "wait") and number is not None:
             params["minutes"] = number
         if operator == "grasp-rim":
-            seen = tuple(Placement(o.name, "", o.x, o.y, o.radius) for o in objects)
-            mixer = next((p for p in seen if p.name == MIXING_BOWL), None)
-            free = free_positions(mixer, seen) if mixer is not None else ("6",)
-            choice = [p for p in free if p not in failed_rim] or list(free) or ["6"]
+            free = self.robot.grasp_positions(MIXING_BOWL, seen)
+            choice = [p for p in free if p not in failed_rim] or list(free) or list(GRASP_POSITIONS[:1])
             params["grasp"] = choice[0]
         return params
 
@@ -235,26 +233,28 @@ class Executor:
         elif operator == "grasp-rim" and "grasp" in params:
             failed_rim.add(str(params["grasp"]))
 
-    def _user_step(self, step: Any, record: StepRecord) -> None:
+    def _user_step(self, step: BakingStep, record: StepRecord) -> StopReason | None:
         """A user-interaction state: the partner does the step (asked again on retry)."""
         why = "the robot has no baking primitive for this step"
-        answer = "retry"
+        answer = PartnerAnswer.RETRY
         for _ in range(1 + RETRY_ROUNDS):
-            answer = self._ask(record, P.user_request(step), why)
-            if answer != "retry":
+            answer = self._ask(record, step.request, why)
+            if answer is not PartnerAnswer.RETRY:
                 break
-        if answer == "done":
-            self.robot.assisted(P.human_goal(step), HUMAN_MINUTES)
-            record.outcome, record.reason = HUMAN, why
-        else:
-            record.outcome = STOPPED
-            record.reason = f"the partner answered {answer} to a step the robot cannot do: {record.action}"
+        if answer is PartnerAnswer.DONE:
+            self.robot.assisted(step.partner_goal, HUMAN_MINUTES)
+            record.outcome, record.reason = StepOutcome.HUMAN, why
+            return None
+        record.outcome = StepOutcome.STOPPED
+        record.reason = f"the partner answered {answer.value} to a step the robot cannot do: {record.action}"
+        return StopReason.PARTNER_REFUSED
 
-    def _ask(self, record: StepRecord, request: str, why: str) -> str:
-        answer = P.ask(self.partner, request)
+    def _ask(self, record: StepRecord, request: str, why: str) -> PartnerAnswer:
+        answer = self.partner.ask(request)
         self.human_requests.append({"step": record.index, "action": record.action, "sentence": record.sentence,
-                                    "request": request, "why": why, "answer": answer, "clock": self.robot.clock()})
-        self._emit("human", record.index, {"request": request, "why": why, "answer": answer})
+                                    "request": request, "why": why, "answer": answer.value,
+                                    "clock": self.robot.clock()})
+        self._emit(EventKind.HUMAN, record.index, {"request": request, "why": why, "answer": answer.value})
         return answer
 
     def _failure(self, record: StepRecord, entry: dict[str, Any]) -> None:
@@ -262,7 +262,7 @@ class Executor:
         record.failures.append(entry)
 
     # --- events and checkpoints ---------------------------------------------------------
-    def _emit(self, kind: str, step: int | None, data: dict[str, Any]) -> None:
+    def _emit(self, kind: EventKind, step: int | None, data: dict[str, Any]) -> None:
         event = Event(kind, step, round(self.robot.clock(), 3), data)
         self.log.append(event)
         for observer in self.observers:
@@ -271,20 +271,17 @@ class Executor:
     def _checkpoint(self) -> None:
         if self.run_dir is None:
             return
-        snapshot = getattr(self.robot, "snapshot", None)
-        if snapshot is None:
-            raise BakebotError("checkpoints need a robot that can take a snapshot of its state")
-        event = Event("checkpoint", None, round(self.robot.clock(), 3), {"position": self.position})
+        event = Event(EventKind.CHECKPOINT, None, round(self.robot.clock(), 3), {"position": self.position})
         self.log.append(event)
-        ckpt.save(
+        checkpoint.save(
             self.run_dir,
             {
                 "position": self.position,
-                "outcome": self.outcome,
+                "outcome": self.outcome.value if self.outcome is not None else "",
                 "reason": self.reason,
-                "robot": snapshot(),
-                "log": [e.to_json() for e in self.log],
-                "records": [r.to_json() for r in self.records],
+                "robot": self.robot.snapshot(),
+                "log": to_data(self.log),
+                "records": to_data(self.records),
                 "faults": self.faults,
                 "human_requests": self.human_requests,
                 "options": self.options,
@@ -296,15 +293,13 @@ class Executor:
 
     def restore(self, data: Mapping[str, Any]) -> Executor:
         """Put the executor (and its robot) back into the state of a checkpoint."""
-        restore = getattr(self.robot, "restore", None)
-        if restore is None:
-            raise BakebotError("resuming needs a robot whose state can be restored")
-        restore(data["robot"])
+        self.robot.restore(data["robot"])
         self.position = int(data["position"])
-        self.outcome = str(data.get("outcome", ""))
+        outcome = str(data.get("outcome", ""))
+        self.outcome = StopReason(outcome) if outcome else None
         self.reason = str(data.get("reason", ""))
-        self.log = [Event.from_json(e) for e in data["log"]]
-        self.records = [StepRecord.from_json(r) for r in data["records"]]
+        self.log = from_data(list[Event], data["log"])
+        self.records = from_data(list[StepRecord], data["records"])
         self.faults = list(data["faults"])
         self.human_requests = list(data["human_requests"])
         return self
@@ -313,7 +308,7 @@ class Executor:
 def _one_grasp_each(state: frozenset[Atom]) -> frozenset[Atom]:
     """``state`` with one ``reachable`` position per bowl: the first free one in the order
     6, 3, 9, 12 o'clock. The executor, not the search, picks the grasp (paper 4.4 step 3)."""
-    order = {P.grasp_object(p): n for n, p in enumerate(GRASP_POSITIONS)}
+    order = {position(clock): n for n, clock in enumerate(GRASP_POSITIONS)}
     best: dict[str, Atom] = {}
     for atom in state:
         if atom[0] == "reachable" and len(atom) == 3:
@@ -321,11 +316,3 @@ def _one_grasp_each(state: frozenset[Atom]) -> frozenset[Atom]:
             if kept is None or order.get(atom[2], 99) < order.get(kept[2], 99):
                 best[atom[1]] = atom
     return frozenset(a for a in state if a[0] != "reachable") | frozenset(best.values())
-
-
-def _world_of(snapshot: Mapping[str, Any]) -> dict[str, Any]:
-    """The world inside a robot's snapshot (a fault injector's snapshot wraps the robot's)."""
-    if "world" in snapshot:
-        return dict(snapshot["world"])
-    inner = snapshot.get("robot")
-    return _world_of(inner) if isinstance(inner, Mapping) else {}

@@ -1,19 +1,46 @@
-"""What a run leaves behind: one record per baking primitive and the report of the run."""
+"""What a run leaves behind: one record per baking primitive and the report of the run.
+
+How a primitive ended is a :class:`StepOutcome`; how the run ended is a :class:`StopReason`
+(``DONE``, or why it stopped). Both are written as their values (``"done"``,
+``"serious-fault"``) by :func:`~bakebot.serialise.to_data`.
+"""
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+import enum
+from dataclasses import dataclass, field
 from typing import Any
 
-#: outcomes of a baking primitive
-DONE = "done"  # the robot reached the goal
-HUMAN = "human"  # the partner did it (a user-interaction state, or a hand-over)
-STOPPED = "stopped"  # the run ended here
+from bakebot.serialise import to_data
+
+
+class StepOutcome(enum.Enum):
+    """How one baking primitive ended."""
+
+    DONE = "done"  # the robot reached the goal
+    HUMAN = "human"  # the partner did it (a user-interaction state, or a hand-over)
+    STOPPED = "stopped"  # the run ended here
+
+
+class StopReason(enum.Enum):
+    """How a run ended: the dish done, or what stopped it."""
+
+    DONE = "done"
+    #: a serious fault (a spill, batter on the floor) and no partner to redo the step
+    SERIOUS_FAULT = "serious-fault"
+    #: every try of a primitive failed (minor failures, or no motion plan)
+    OUT_OF_TRIES = "out-of-tries"
+    #: the partner answered abort (or retry too often) to a step handed over
+    PARTNER_REFUSED = "partner-refused"
+    #: an interrupt or a termination signal; the run folder is resumable
+    SIGNAL = "signal"
 
 
 @dataclass(slots=True)
 class StepRecord:
     """One baking primitive as it ran."""
+
+    __json_properties__ = ("retries",)
 
     index: int
     kind: str
@@ -21,7 +48,7 @@ class StepRecord:
     sentence: str
     start: float
     end: float = 0.0
-    outcome: str = ""
+    outcome: StepOutcome | None = None
     tries: int = 0
     replans: int = 0
     motions: int = 0
@@ -33,13 +60,6 @@ class StepRecord:
         """Plans made after the first (replans and plans that could not be made)."""
         return max(0, self.tries - 1)
 
-    def to_json(self) -> dict[str, Any]:
-        return {**asdict(self), "retries": self.retries}
-
-    @classmethod
-    def from_json(cls, d: dict[str, Any]) -> StepRecord:
-        return cls(**{k: v for k, v in d.items() if k != "retries"})
-
 
 @dataclass(slots=True)
 class RunReport:
@@ -50,7 +70,8 @@ class RunReport:
     options: dict[str, Any]
     plan: list[dict[str, Any]]
     steps: list[StepRecord]
-    outcome: str  # "done" or "stopped"
+    #: DONE, or why the run stopped
+    outcome: StopReason
     reason: str
     minutes: float
     faults: list[dict[str, Any]]
@@ -59,9 +80,7 @@ class RunReport:
 
     @property
     def finished(self) -> bool:
-        return self.outcome == DONE
+        return self.outcome is StopReason.DONE
 
     def to_json(self) -> dict[str, Any]:
-        d = {k: getattr(self, k) for k in self.__slots__}
-        d["steps"] = [s.to_json() for s in self.steps]
-        return d
+        return dict(to_data(self))

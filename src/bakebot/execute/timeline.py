@@ -2,7 +2,8 @@
 
 :class:`Timeline` is an observer: attach it to an executor (seeded with the log of a
 resumed run) and :meth:`Timeline.draw` the chart at the end; :func:`draw_timeline` draws
-it from the step records of a report.
+it from the step records of a report. The legend sits below the axes, so it covers no
+bar, and explains the bar colours and the failure markers.
 """
 
 from __future__ import annotations
@@ -10,8 +11,10 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
-from bakebot.execute.events import Event, Observer
-from bakebot.execute.report import DONE, HUMAN, StepRecord
+from bakebot.execute.events import Event, EventKind, Observer
+from bakebot.execute.report import StepOutcome, StepRecord
+
+TIMELINE = "timeline.png"
 
 
 class Timeline(Observer):
@@ -29,20 +32,23 @@ class Timeline(Observer):
         for e in self.events:
             if e.step is None:
                 continue
-            if e.kind == "step-start":
+            if e.kind is EventKind.STEP_START:
                 out[e.step] = StepRecord(e.step, str(e.data.get("kind", "")), str(e.data.get("action", "")),
                                          str(e.data.get("sentence", "")), e.clock)
-            elif e.step in out and e.kind == "motion" and e.data.get("status") != "success":
+            elif e.step in out and e.kind is EventKind.MOTION and e.data.get("status") != "success":
                 out[e.step].failures.append({"status": e.data.get("status"), "clock": e.clock})
-            elif e.step in out and e.kind == "step-end":
+            elif e.step in out and e.kind is EventKind.STEP_END:
                 out[e.step].end = e.clock
-                out[e.step].outcome = str(e.data.get("outcome", ""))
+                out[e.step].outcome = StepOutcome(e.data["outcome"])
         return [out[k] for k in sorted(out)]
 
     def draw(self, path: str | Path, title: str = "") -> Path:
         return draw_timeline(self.records(), path, title)
 
-_COLOURS = {DONE: "#4c8c4a", HUMAN: "#d9a441"}
+
+_COLOURS = {StepOutcome.DONE: "#4c8c4a", StepOutcome.HUMAN: "#d9a441", StepOutcome.STOPPED: "#b03a2e"}
+#: failure marker per status of a motion primitive that did not succeed
+_MARKERS = {"fault": ("x", "fault (serious)"), "failure": ("|", "failure (minor, replanned)")}
 
 
 def draw_timeline(steps: Sequence[StepRecord], path: str | Path, title: str = "") -> Path:
@@ -51,29 +57,34 @@ def draw_timeline(steps: Sequence[StepRecord], path: str | Path, title: str = ""
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(9, 0.35 * max(4, len(steps)) + 1.2))
-    labels = []
-    for row, s in enumerate(steps):
-        colour = _COLOURS.get(s.outcome, "#b03a2e")
-        ax.barh(row, max(s.end - s.start, 0.2), left=s.start, color=colour, edgecolor="black", linewidth=0.4)
-        for failure in s.failures:
-            marker = "x" if failure.get("status") == "fault" else "|"
-            ax.plot(failure["clock"], row, marker=marker, color="black", markersize=8)
-        labels.append(f"{s.index}. {s.action}")
+    from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    ax.legend(
-        handles=[Patch(color=_COLOURS[DONE], label="robot"), Patch(color=_COLOURS[HUMAN], label="partner"),
-                 Patch(color="#b03a2e", label="stopped")],
-        loc="lower right", fontsize=8,
-    )
+    fig, ax = plt.subplots(figsize=(9, 0.35 * max(4, len(steps)) + 1.8))
+    labels = []
+    for row, s in enumerate(steps):
+        colour = _COLOURS.get(s.outcome or StepOutcome.STOPPED, _COLOURS[StepOutcome.STOPPED])
+        ax.barh(row, max(s.end - s.start, 0.2), left=s.start, color=colour, edgecolor="black", linewidth=0.4)
+        for failure in s.failures:
+            marker = _MARKERS["fault" if failure.get("status") == "fault" else "failure"][0]
+            ax.plot(failure["clock"], row, marker=marker, color="black", markersize=8)
+        labels.append(f"{s.index}. {s.action}")
+    handles = [
+        Patch(color=_COLOURS[StepOutcome.DONE], label="robot"),
+        Patch(color=_COLOURS[StepOutcome.HUMAN], label="partner"),
+        Patch(color=_COLOURS[StepOutcome.STOPPED], label="stopped"),
+    ] + [
+        Line2D([], [], linestyle="none", marker=marker, color="black", markersize=8, label=label)
+        for marker, label in _MARKERS.values()
+    ]
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=len(handles), fontsize=8,
+              frameon=False)
     ax.set_yticks(range(len(steps)), labels)
     ax.invert_yaxis()
     ax.set_xlabel("simulated minutes")
-    ax.set_title(title or "baking primitives over time (| failure, x fault)")
+    ax.set_title(title or "baking primitives over time")
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=100, bbox_inches="tight")
     plt.close(fig)
     return path

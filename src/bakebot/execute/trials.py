@@ -14,12 +14,15 @@ import os
 import statistics
 from collections import Counter, defaultdict
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
-from bakebot.execute.report import DONE, HUMAN, RunReport
+from bakebot.execute.report import RunReport, StepOutcome, StopReason
+from bakebot.execute.run import RunOptions, baking_plan, cook
 from bakebot.kitchen import ActionPlan
+from bakebot.plan import AutoPartner, BakingPlan
 from bakebot.robot.interface import PHYSICAL_CAUSES
+from bakebot.serialise import to_data
 
 PAPER_RUNS = 27
 PAPER_FINISHED = 16
@@ -28,7 +31,10 @@ PAPER_MEAN_MINUTES = 142.0
 
 @dataclass(frozen=True, slots=True)
 class TrialSummary:
-    """The figures of ``runs`` trials."""
+    """The figures of ``runs`` trials. ``stop_reasons`` counts the runs that stopped by
+    :class:`~bakebot.execute.report.StopReason` value (``serious-fault``, ``out-of-tries``, ...)."""
+
+    __json_properties__ = ("finished_share",)
 
     runs: int
     finished: int
@@ -49,20 +55,16 @@ class TrialSummary:
 
     @property
     def finished_share(self) -> float:
-        return self.finished / self.runs if self.runs else 0.0
+        """The share of runs that finished, to four places."""
+        return round(self.finished / self.runs, 4) if self.runs else 0.0
 
     def to_json(self) -> dict[str, Any]:
-        d = asdict(self)
-        d["finished_share"] = round(self.finished_share, 4)
-        return d
+        return dict(to_data(self))
 
 
-def _one(job: tuple[ActionPlan, Any, Any]) -> RunReport:
-    from bakebot.execute.session import prepare
-    from bakebot.plan import AutoPartner
-
+def _one(job: tuple[ActionPlan, RunOptions, BakingPlan]) -> RunReport:
     action_plan, options, plan = job
-    return prepare(action_plan, options, AutoPartner(), plan=plan).run()
+    return cook(action_plan, options, partner=AutoPartner(), plan=plan)
 
 
 def run_trials(
@@ -75,8 +77,6 @@ def run_trials(
     processes: int | None = None,
 ) -> list[RunReport]:
     """The reports of ``n`` runs of ``action_plan``, run ``i`` seeded with ``seed + i``."""
-    from bakebot.execute.session import RunOptions, baking_plan
-
     base = RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed)
     plan = baking_plan(action_plan, profile)
     jobs = [(action_plan, replace(base, seed=seed + i), plan) for i in range(n)]
@@ -88,7 +88,7 @@ def run_trials(
 
 
 def summarise(reports: list[RunReport], faults: str, recovery: str, seed: int) -> TrialSummary:
-    done = [r for r in reports if r.outcome == DONE]
+    done = [r for r in reports if r.finished]
     minutes = [r.minutes for r in done]
     by_kind: dict[str, list[float]] = defaultdict(list)
     seen: Counter[str] = Counter()
@@ -97,16 +97,16 @@ def summarise(reports: list[RunReport], faults: str, recovery: str, seed: int) -
     human = 0
     for r in reports:
         for s in r.steps:
-            if s.outcome in (DONE, HUMAN):
+            if s.outcome in (StepOutcome.DONE, StepOutcome.HUMAN):
                 by_kind[s.kind].append(s.end - s.start)
-            human += s.outcome == HUMAN
+            human += s.outcome is StepOutcome.HUMAN
             for f in s.failures:
                 if f.get("cause") in PHYSICAL_CAUSES:
                     physical[str(f["cause"])] += 1
         for f in r.faults:
             seen[str(f.get("cause"))] += 1
-        if r.outcome != DONE:
-            stops[r.reason.split(":")[0]] += 1
+        if r.outcome is not StopReason.DONE:
+            stops[r.outcome.value] += 1
     return TrialSummary(
         runs=len(reports),
         finished=len(done),

@@ -1,12 +1,12 @@
 """From kitchen actions to a robot plan (paper 4.3, 4.4).
 
-``assemble(action_plan, profile)`` gives a :class:`BakingPlan`: a sequential state
-machine of baking primitives and ask-human states, checked with ``validate()``. For each
+``assemble(action_plan, profile)`` gives a :class:`BakingPlan`: the sequence of baking
+primitives and ask-human states the executor walks, checked with ``validate()``. For each
 primitive a :class:`MotionPlanner` (``PyperplanPlanner``) plans motion primitives of the
 shipped PDDL domain from the current predicates to the primitive's goal. The
-vocabulary shared with the robot is :mod:`bakebot.plan.vocabulary`.
+vocabulary shared with the robot is :mod:`bakebot.vocabulary`.
 
-This package imports the kitchen model only.
+This package imports the kitchen model and the shared vocabulary only.
 """
 
 from bakebot.plan.baking import BakingPlan, BakingStep, assemble
@@ -25,10 +25,9 @@ from bakebot.plan.partner import (
     PartnerAnswer,
     ScriptedPartner,
     TerminalPartner,
-    auto_partner,
 )
 from bakebot.plan.profiles import Profile, known_profiles, load_profile
-from bakebot.plan.vocabulary import Atom, initial_predicates, objects_for, observable
+from bakebot.vocabulary import Atom, initial_predicates, objects_for, observable
 
 __all__ = [
     "Atom",
@@ -45,7 +44,6 @@ __all__ = [
     "ScriptedPartner",
     "TerminalPartner",
     "assemble",
-    "auto_partner",
     "effects",
     "initial_predicates",
     "known_profiles",

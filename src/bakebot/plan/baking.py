@@ -1,10 +1,9 @@
 """Plan assembly: an :class:`ActionPlan` becomes a :class:`BakingPlan` (paper 4.3).
 
 A baking plan is a sequence of states, each a baking primitive the robot does or an
-ask-human state carrying the sentence to say. It is data: :func:`to_machine` in
-``plan.machine`` turns it into an executable state machine. :meth:`BakingPlan.validate`
-checks it symbolically before anything moves, naming the first unmet precondition and
-its step.
+ask-human state carrying the sentence to say. It is data: the executor walks its steps
+in order. :meth:`BakingPlan.validate` checks it symbolically before anything moves,
+naming the first unmet precondition and its step.
 """
 
 from __future__ import annotations
@@ -17,7 +16,7 @@ from bakebot.errors import PlanError
 from bakebot.kitchen import Action, ActionPlan, Kind
 from bakebot.plan.primitives import PRIMITIVES, Primitive
 from bakebot.plan.profiles import Profile, load_profile
-from bakebot.plan.vocabulary import Atom, bowl, initial_predicates, objects_for, observable
+from bakebot.vocabulary import Atom, bowl, initial_predicates, objects_for, observable
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,6 +63,50 @@ class BakingStep:
         act = str(self.action) if self.action is not None else ""
         return f"ask-human[{act}]" if self.is_human else act
 
+    @property
+    def number(self) -> int | float | None:
+        """The action's numeric argument (degrees, minutes), if it has one."""
+        arg = self.action.arg if self.action is not None else None
+        return arg if isinstance(arg, int | float) else None
+
+    def after(self, state: frozenset[Atom]) -> frozenset[Atom]:
+        """The predicates after this step, from ``state`` and the primitive's symbolic effects."""
+        prim = self.primitive
+        return (observable(state) - prim.delete) | prim.add
+
+    @property
+    def partner_goal(self) -> frozenset[Atom]:
+        """What the partner's hands make true at an ask-human state: the own atoms of the
+        primitive of its kitchen action when there is one (a grease the profile lacks greases
+        the pan), nothing otherwise."""
+        action = self.action
+        if action is None or action.kind.value not in PRIMITIVES or action.kind.value == "ask-human":
+            return frozenset()
+        kind = action.kind.value
+        return PRIMITIVES[kind].bind(bowl(str(action.arg)) if kind == "pour" else None).target
+
+    @property
+    def request(self) -> str:
+        """What the robot says at an ask-human state."""
+        return self.say or f'I need your help with this step: "{self.sentence}"'
+
+    def handover_request(self, why: str) -> str:
+        """What the robot says when it hands this step, which it could not finish, to the partner."""
+        return (
+            f"I could not finish {self.label()} ({why}). Please do it for me and answer done; "
+            f'retry lets me try again, abort ends the run. The recipe says: "{self.sentence}"'
+        )
+
+    def summary(self) -> dict[str, object]:
+        """The step as JSON-ready data: index, kind, action, sentence, goal (as ``pred arg ...``)."""
+        return {
+            "index": self.index,
+            "kind": self.kind,
+            "action": self.label(),
+            "sentence": self.sentence,
+            "goal": sorted(" ".join(a) for a in self.goal),
+        }
+
 
 @dataclass(frozen=True, slots=True)
 class BakingPlan:
@@ -94,11 +137,10 @@ class BakingPlan:
         """The first unmet precondition, as ``step 3 mix(): the mixing bowl is empty``, or None."""
         state = self.initial_predicates()
         for step in self.steps:
-            prim = step.primitive
-            for atom, message in prim.needs:
+            for atom, message in step.primitive.needs:
                 if atom not in state:
                     return f"step {step.index} {step.label()}: {message}"
-            state = (observable(state) - prim.delete) | prim.add
+            state = step.after(state)
         return None
 
     def validate(self) -> BakingPlan:
@@ -107,16 +149,6 @@ class BakingPlan:
         if problem is not None:
             raise PlanError(f"{self.title}: {problem}")
         return self
-
-    def symbolic_states(self) -> list[frozenset[Atom]]:
-        """The predicates before each step and after the last, from the primitives' effects."""
-        state = self.initial_predicates()
-        out = [state]
-        for step in self.steps:
-            prim = step.primitive
-            state = (observable(state) - prim.delete) | prim.add
-            out.append(state)
-        return out
 
 
 def _request(action: Action, sentence: str, ingredients: dict[str, str]) -> str:

@@ -11,7 +11,7 @@ from bakebot.kitchen import ActionPlan, SentenceActions, parse_actions
 from bakebot.plan.baking import assemble
 from bakebot.plan.motion import MotionStep, PyperplanPlanner
 from bakebot.plan.motions import plan_motions
-from bakebot.plan.vocabulary import Atom
+from bakebot.vocabulary import Atom
 
 
 def demo_action_plan() -> ActionPlan:

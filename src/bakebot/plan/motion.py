@@ -29,7 +29,7 @@ from importlib import resources
 from typing import Any, Protocol
 
 from bakebot.errors import PlanError
-from bakebot.plan.vocabulary import Atom, format_atom, parse_atom
+from bakebot.vocabulary import OUTCOMES, Atom, format_atom, parse_atom
 
 DOMAIN_NAME = "bakebot-kitchen"
 
@@ -51,6 +51,14 @@ class MotionStep:
     def parse(cls, text: str) -> MotionStep:
         atom = parse_atom(text)
         return cls(atom[0], tuple(atom[1:]))
+
+    def call(self) -> str:
+        """``grasp-bowl(left, bowl-flour, p12, table)``: how an event names the step."""
+        return f"{self.operator}({', '.join(self.args)})"
+
+    def outcomes(self) -> frozenset[Atom]:
+        """The outcome atoms (``mixed``, ``baked``, ...) the step makes true when it succeeds."""
+        return frozenset(a for a in effects(self).add if a[0] in OUTCOMES)
 
 
 @dataclass(frozen=True, slots=True)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from bakebot.errors import PlanError
 from bakebot.plan.baking import BakingPlan, BakingStep
 from bakebot.plan.motion import MotionPlanner, MotionStep, PyperplanPlanner, simulate
-from bakebot.plan.vocabulary import Atom, observable
+from bakebot.vocabulary import Atom, observable
 
 
 @dataclass(frozen=True, slots=True)

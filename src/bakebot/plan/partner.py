@@ -3,7 +3,7 @@
 :class:`TerminalPartner` writes the request to a text stream, speaks it with
 ``espeak-ng`` into a WAV file (played with ``aplay`` or ``paplay`` when one exists) and
 reads the answer from an input stream; :class:`ScriptedPartner` answers from a list;
-:func:`auto_partner` always confirms.
+:class:`AutoPartner` always confirms.
 """
 
 from __future__ import annotations
@@ -161,7 +161,3 @@ class AutoPartner:
     def ask(self, request: str) -> PartnerAnswer:
         self.requests.append(request)
         return PartnerAnswer.DONE
-
-
-def auto_partner() -> AutoPartner:
-    return AutoPartner()

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from bakebot.plan.vocabulary import MIXING_BOWL, OVEN, PAN, REST, Atom
+from bakebot.vocabulary import MIXING_BOWL, OVEN, PAN, REST, Atom
 
 KINDS: tuple[str, ...] = ("pour", "mix", "scrape", "preheat", "bake", "grease", "wait", "ask-human")
 ROBOT_KINDS: tuple[str, ...] = KINDS[:-1]

@@ -1,4 +1,8 @@
-"""Pictures of a baking plan: Graphviz text and a PNG drawn with matplotlib."""
+"""Pictures of a baking plan: Graphviz text and a PNG drawn with matplotlib.
+
+The states drawn are the plan's steps in order (robot primitives and ask-human states),
+then ``done``; with motion plans, a robot step holds its motion primitives.
+"""
 
 from __future__ import annotations
 
@@ -6,8 +10,10 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from bakebot.plan.baking import BakingPlan
-from bakebot.plan.machine import ABORTED, DONE
 from bakebot.plan.motion import MotionStep
+
+#: the state after the last step
+DONE = "done"
 
 
 def _quote(text: str) -> str:
@@ -15,7 +21,7 @@ def _quote(text: str) -> str:
 
 
 def to_dot(plan: BakingPlan, motions: Mapping[int, Sequence[MotionStep]] | None = None) -> str:
-    """The state machine as Graphviz text: robot states as boxes, ask-human states as ellipses.
+    """The plan's steps as Graphviz text: robot steps as boxes, ask-human states as ellipses.
 
     With ``motions`` each robot state is a cluster holding its motion primitives.
     """
@@ -41,16 +47,15 @@ def to_dot(plan: BakingPlan, motions: Mapping[int, Sequence[MotionStep]] | None 
             lines.append(f"  {_quote(step.name)} [shape={shape}, label={_quote(label)}];")
             names.append(f"{step.name}|{step.name}")
     lines.append(f"  {_quote(DONE)} [shape=doublecircle];")
-    lines.append(f"  {_quote(ABORTED)} [shape=octagon, color=red];")
     names.append(f"{DONE}|{DONE}")
     for a, b in zip(names, names[1:], strict=False):
-        lines.append(f"  {_quote(a.split('|')[1])} -> {_quote(b.split('|')[0])} [label=advance];")
+        lines.append(f"  {_quote(a.split('|')[1])} -> {_quote(b.split('|')[0])};")
     lines.append("}")
     return "\n".join(lines) + "\n"
 
 
 def draw_png(plan: BakingPlan, path: str | Path) -> Path:
-    """Draw the state machine as a column of states (robot in blue, human in yellow)."""
+    """Draw the plan's steps as a column of states (robot in blue, human in yellow), ``done`` last."""
     import matplotlib
 
     matplotlib.use("Agg")

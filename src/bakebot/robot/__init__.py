@@ -1,8 +1,8 @@
 """The robot: the interface the executor drives, a simulated kitchen robot, fault injection."""
 
 from bakebot.robot.faults import FaultInjector, FaultProfile, FaultSpec, load_fault_profile
-from bakebot.robot.interface import Atom, DetectedObject, Detection, Outcome, Robot, Snapshotting, Status
-from bakebot.robot.sim import Disturbable, SimulatedRobot, load_durations
+from bakebot.robot.interface import Atom, DetectedObject, Detection, Disturbable, Outcome, Robot, Status
+from bakebot.robot.sim import SimulatedRobot, load_durations
 from bakebot.robot.world import Durations, World
 
 __all__ = [
@@ -17,7 +17,6 @@ __all__ = [
     "Outcome",
     "Robot",
     "SimulatedRobot",
-    "Snapshotting",
     "Status",
     "World",
     "load_durations",

@@ -7,11 +7,12 @@ run ends unless a human steps in), and what it does to the world. The shipped pr
 are in ``bakebot/data/profiles/faults/``; ``paper.json`` documents how each rate follows
 from the paper's observations.
 
-:class:`FaultInjector` wraps a robot that is :class:`~bakebot.robot.sim.Disturbable`.
-Before each motion primitive it draws one number per fault of the profile that matches
-the operator (always the same draws, whatever happens, so a seed fixes the faults); when
-one strikes, the motion is not run: the world is disturbed as the profile says and the
-executor is told. Nothing inside the simulator branches on faults.
+:class:`FaultInjector` wraps any :class:`~bakebot.robot.interface.Robot`. Before each
+motion primitive it draws one number per fault of the profile that matches the operator
+(always the same draws, whatever happens, so a seed fixes the faults); when one strikes,
+the motion is not run: a robot that is :class:`~bakebot.robot.interface.Disturbable` (the
+simulated one) has its world disturbed as the profile says, any other only loses the
+motion, and the executor is told. Nothing inside the simulator branches on faults.
 
 The ``paper`` profile is set from the paper's observations, not tuned to its totals.
 Of its 27 runs of Afghan Biscuits 16 finished; the other 11 were ended by serious
@@ -30,15 +31,14 @@ from __future__ import annotations
 import fnmatch
 import json
 import random
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from bakebot.errors import ConfigError
-from bakebot.robot.interface import Atom, DetectedObject, Outcome, Robot, Status
+from bakebot.robot.interface import Atom, DetectedObject, Disturbable, Outcome, Robot, Status
 from bakebot.robot.rng import rng_state, set_rng_state
-from bakebot.robot.sim import Disturbable
 
 SEVERITIES = ("minor", "serious")
 EFFECTS = ("lose-time", "spill", "batter-off", "drop")
@@ -118,10 +118,8 @@ class FaultInjector:
     """``robot`` with the faults of ``profile`` injected, drawn from a generator seeded by ``seed``."""
 
     def __init__(self, robot: Robot, profile: FaultProfile | str | Path, seed: int = 0) -> None:
-        if not isinstance(robot, Disturbable):
-            raise ConfigError("FaultInjector needs a robot that can be disturbed (the simulated robot)")
         self.robot = robot
-        self._disturbable: Disturbable = robot
+        self._disturbable: Disturbable | None = robot if isinstance(robot, Disturbable) else None
         self.profile = profile if isinstance(profile, FaultProfile) else load_fault_profile(profile)
         self.rng = random.Random(f"faults-{seed}")
 
@@ -142,18 +140,22 @@ class FaultInjector:
         if not struck:
             return self.robot.execute(operator, args, params)
         fault = max(struck, key=lambda f: SEVERITIES.index(f.severity))
-        minutes = round(fault.lost * self._disturbable.expected_minutes(operator) + fault.extra, 3)
         before = self.robot.clock()
-        self._disturbable.disturb(fault.effect, minutes)
+        if self._disturbable is not None:
+            minutes = round(fault.lost * self._disturbable.expected_minutes(operator) + fault.extra, 3)
+            self._disturbable.disturb(fault.effect, minutes)
         status = Status.FAULT if fault.severity == "serious" else Status.FAILURE
         return Outcome(status, round(self.robot.clock() - before, 3), fault.description or fault.name, fault.name)
 
+    def grasp_positions(self, item: str, seen: Sequence[DetectedObject]) -> tuple[str, ...]:
+        return self.robot.grasp_positions(item, seen)
+
+    def describe_world(self) -> dict[str, Any]:
+        return self.robot.describe_world()
+
     def snapshot(self) -> dict[str, Any]:
-        inner = getattr(self.robot, "snapshot", None)
-        return {"robot": inner() if inner is not None else None, "faults_rng": rng_state(self.rng)}
+        return {"robot": self.robot.snapshot(), "faults_rng": rng_state(self.rng)}
 
     def restore(self, data: Mapping[str, Any]) -> None:
-        inner = getattr(self.robot, "restore", None)
-        if inner is not None and data.get("robot") is not None:
-            inner(data["robot"])
+        self.robot.restore(data["robot"])
         set_rng_state(self.rng, data["faults_rng"])

@@ -7,7 +7,7 @@ wraps any implementation. The executor only ever talks to this interface:
 * :meth:`Robot.perceive` looks at the table and returns the objects found, merged over
   several views, each with the name the ingredient-resolution mapping gives it;
 * :meth:`Robot.predicates` returns the Boolean planning predicates that hold now, in the
-  vocabulary of the PDDL domain (``bakebot.plan.vocabulary``: its ``OBSERVABLE`` atoms,
+  vocabulary of the PDDL domain (``bakebot.vocabulary``: its ``OBSERVABLE`` atoms,
   the static ones included, never the ``OUTCOMES``);
 * :meth:`Robot.execute` runs one motion primitive and says how it went: done, failed with
   a reason (the world may have changed; estimate it again and replan), or a fault that
@@ -15,7 +15,13 @@ wraps any implementation. The executor only ever talks to this interface:
 * :meth:`Robot.clock` is the robot's clock in minutes since the run started;
 * :meth:`Robot.assisted` tells the robot that the human partner did a step, so that it can
   account for it (a real driver waits for the partner and looks again; the simulator
-  changes its world as the partner's hands would).
+  changes its world as the partner's hands would);
+* :meth:`Robot.grasp_positions` chooses, from the robot's own perception, the grasp
+  positions on an object that look usable (the executor picks the first it has not seen
+  fail);
+* :meth:`Robot.snapshot` and :meth:`Robot.restore` save and restore the robot's whole
+  state for checkpoints, and :meth:`Robot.describe_world` says what it knows of the world
+  for the run's report.
 
 A driver must not print, exit or block on a human; it raises nothing for an ordinary
 failure (that is an :class:`Outcome`), only :class:`~bakebot.errors.BakebotError` for a
@@ -25,11 +31,11 @@ request it cannot understand.
 from __future__ import annotations
 
 import enum
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
-from bakebot.plan.vocabulary import Atom
+from bakebot.vocabulary import Atom
 
 
 class Status(enum.Enum):
@@ -120,20 +126,32 @@ class Robot(Protocol):
         """The human partner made ``goal`` true, taking ``minutes``."""
         ...
 
+    def grasp_positions(self, item: str, seen: Sequence[DetectedObject]) -> tuple[str, ...]:
+        """The o'clock grasp positions (``GRASP_POSITIONS``) on ``item`` that look usable among
+        the objects ``seen`` (what :meth:`perceive` returned), in the order to try them; when
+        ``item`` is not among them, the position facing the robot."""
+        ...
+
+    def snapshot(self) -> dict[str, Any]:
+        """The robot's whole state (world, belief, random generators) as JSON-ready data."""
+        ...
+
+    def restore(self, data: Mapping[str, Any]) -> None:
+        """Put the robot back into the state of a :meth:`snapshot`."""
+        ...
+
+    def describe_world(self) -> dict[str, Any]:
+        """What the robot can tell of the world now, JSON-ready (the run report's ``final_world``)."""
+        ...
+
 
 @runtime_checkable
-class Snapshotting(Protocol):
-    """A robot whose whole state (world and random generators) can be saved and restored."""
+class Disturbable(Protocol):
+    """What a fault injector can use of the robot it wraps: things going wrong, expected times.
 
-    def snapshot(self) -> dict[str, Any]: ...
+    A robot that is not disturbable can still be wrapped: a fault then only stops the motion.
+    """
 
-    def restore(self, data: Mapping[str, Any]) -> None: ...
+    def disturb(self, event: str, minutes: float = 0.0) -> None: ...
 
-
-@dataclass(frozen=True, slots=True)
-class GraspChoice:
-    """A grasp position the planner may use, with the reason it is excluded, if it is."""
-
-    position: str
-    free: bool
-    reason: str = field(default="")
+    def expected_minutes(self, operator: str) -> float: ...

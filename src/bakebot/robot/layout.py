@@ -17,14 +17,9 @@ import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from bakebot.robot import names as N
+from bakebot.vocabulary import GRASP_POSITIONS, MIXING_BOWL, PAN
 
-#: o'clock positions, in the order the planner tries them: facing the robot first
-GRASP_POSITIONS = ("6", "3", "9", "12")
 _DIRECTIONS = {"12": (0.0, 1.0), "3": (1.0, 0.0), "6": (0.0, -1.0), "9": (-1.0, 0.0)}
-
-MIXING_BOWL = N.MIXING_BOWL
-PAN = N.PAN
 
 #: metres
 CELL = 0.24

@@ -14,12 +14,14 @@ from __future__ import annotations
 
 import random
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
-from bakebot.robot import names as N
+from bakebot import vocabulary as vocab
 from bakebot.robot.interface import Atom, DetectedObject, Outcome, Status
-from bakebot.robot.layout import GRASP_POSITIONS, MIXING_BOWL, PAN, Placement, grasp_problem, grid_layout
+from bakebot.robot.layout import Placement, grasp_problem, grid_layout
+from bakebot.serialise import AS_MAP, AS_ROWS
+from bakebot.vocabulary import GRASP_POSITIONS, MIXING_BOWL, PAN
 
 ROOM_TEMPERATURE = 70.0
 #: degrees Fahrenheit per minute while the oven heats
@@ -43,18 +45,19 @@ class Durations:
 
 @dataclass(frozen=True, slots=True)
 class World:
-    """The whole simulated kitchen. Tuples of pairs stand for maps so the value stays hashable."""
+    """The whole simulated kitchen. Tuples of pairs stand for maps so the value stays hashable
+    (and are written as JSON objects by :func:`~bakebot.serialise.to_data`)."""
 
-    items: tuple[Placement, ...]
+    items: tuple[Placement, ...] = field(metadata=AS_ROWS)
     #: container -> what it holds (ingredient ids); ingredient bowls, the mixing bowl, the pan
-    contents: tuple[tuple[str, tuple[str, ...]], ...]
+    contents: tuple[tuple[str, tuple[str, ...]], ...] = field(metadata=AS_MAP)
     #: ingredient bowl -> "table", "lifted", "over" or "discarded"
-    bowls: tuple[tuple[str, str], ...]
+    bowls: tuple[tuple[str, str], ...] = field(metadata=AS_MAP)
     tipped: frozenset[str] = frozenset()
     poured: frozenset[str] = frozenset()
-    base: str = N.TABLE
+    base: str = vocab.TABLE
     #: arm -> (what it holds: a bowl, the mixing bowl, the spatula or the pan; the grasp position)
-    hands: tuple[tuple[str, tuple[str, str]], ...] = ()
+    hands: tuple[tuple[str, tuple[str, str]], ...] = field(default=(), metadata=AS_MAP)
     detected: bool = False
     mixer: str = "table"  # "table" or "over-pan"
     mixer_tipped: bool = False
@@ -75,9 +78,9 @@ class World:
     @classmethod
     def initial(cls, ingredients: Sequence[str]) -> World:
         """Every ingredient in its bowl (named ``bowl-<id>``) on the grid, all else empty and home."""
-        bowls = [N.bowl(i) for i in ingredients]
+        bowls = [vocab.bowl(i) for i in ingredients]
         items = grid_layout(bowls)
-        contents = tuple((N.bowl(i), (i,)) for i in ingredients) + ((MIXING_BOWL, ()), (PAN, ()))
+        contents = tuple((vocab.bowl(i), (i,)) for i in ingredients) + ((MIXING_BOWL, ()), (PAN, ()))
         return cls(items=items, contents=contents, bowls=tuple((b, "table") for b in bowls))
 
     # --- reading ---------------------------------------------------------------------
@@ -122,57 +125,6 @@ class World:
     def with_content(self, container: str, stuff: tuple[str, ...]) -> World:
         return replace(self, contents=tuple((c, stuff if c == container else s) for c, s in self.contents))
 
-    def to_json(self) -> dict[str, Any]:
-        return {
-            "items": [[p.name, p.kind, p.x, p.y, p.radius] for p in self.items],
-            "contents": {c: list(s) for c, s in self.contents},
-            "bowls": dict(self.bowls),
-            "tipped": sorted(self.tipped),
-            "poured": sorted(self.poured),
-            "base": self.base,
-            "hands": {a: list(h) for a, h in self.hands},
-            "detected": self.detected,
-            "mixer": self.mixer,
-            "mixer_tipped": self.mixer_tipped,
-            "spatula": self.spatula,
-            "pan": self.pan,
-            "greased": self.greased,
-            "door": self.door,
-            "handle_located": self.handle_located,
-            "setpoint": self.setpoint,
-            "set_at": self.set_at,
-            "baked_minutes": self.baked_minutes,
-            "outcomes": sorted(self.outcomes),
-            "lost": list(self.lost),
-            "clock": self.clock,
-        }
-
-    @classmethod
-    def from_json(cls, d: Mapping[str, Any]) -> World:
-        return cls(
-            items=tuple(Placement(n, k, x, y, r) for n, k, x, y, r in d["items"]),
-            contents=tuple((c, tuple(s)) for c, s in d["contents"].items()),
-            bowls=tuple(d["bowls"].items()),
-            tipped=frozenset(d["tipped"]),
-            poured=frozenset(d["poured"]),
-            base=d["base"],
-            hands=tuple((a, (h[0], h[1])) for a, h in sorted(d["hands"].items())),
-            detected=d["detected"],
-            mixer=d["mixer"],
-            mixer_tipped=d["mixer_tipped"],
-            spatula=d["spatula"],
-            pan=d["pan"],
-            greased=d["greased"],
-            door=d["door"],
-            handle_located=d["handle_located"],
-            setpoint=d["setpoint"],
-            set_at=d["set_at"],
-            baked_minutes=d["baked_minutes"],
-            outcomes=frozenset(d["outcomes"]),
-            lost=tuple(d["lost"]),
-            clock=d["clock"],
-        )
-
 
 # --- predicates ---------------------------------------------------------------------------
 
@@ -186,21 +138,23 @@ def predicates(world: World, perceived: Iterable[DetectedObject] = ()) -> frozen
     (true positions are only used by the physics). Static facts about places
     (``is-table``, ``faces-oven``) are included.
     """
-    atoms: set[Atom] = {("is-table", N.TABLE), ("faces-oven", N.OVEN_FRONT, N.OVEN), ("base-at", world.base)}
-    for arm in N.ARMS:
+    atoms: set[Atom] = {
+        ("is-table", vocab.TABLE), ("faces-oven", vocab.OVEN_FRONT, vocab.OVEN), ("base-at", world.base)
+    }
+    for arm in vocab.ARMS:
         held = world.holding(arm)
         if held is None:
             atoms.add(("arm-free", arm))
             continue
         what, pos = held
         if what == MIXING_BOWL:
-            atoms.add(("holding-rim", arm, N.MIXER))
-        elif what == N.SPATULA:
-            atoms.add(("holding-spatula", arm, N.SPATULA))
+            atoms.add(("holding-rim", arm, vocab.MIXER))
+        elif what == vocab.SPATULA:
+            atoms.add(("holding-spatula", arm, vocab.SPATULA))
         elif what == PAN:
-            atoms.add(("holding-pan", arm, N.PAN))
+            atoms.add(("holding-pan", arm, vocab.PAN))
         else:
-            atoms.add(("holding", arm, what, N.position(pos)))
+            atoms.add(("holding", arm, what, vocab.position(pos)))
     if world.detected:
         atoms.add(("objects-detected",))
     perceived = tuple(perceived)
@@ -210,40 +164,40 @@ def predicates(world: World, perceived: Iterable[DetectedObject] = ()) -> frozen
             continue
         for pos in GRASP_POSITIONS:
             if grasp_problem(obj, pos, placements) is None:
-                atoms.add(("reachable", obj.name, N.position(pos)))
+                atoms.add(("reachable", obj.name, vocab.position(pos)))
     for bowl, where in world.bowls:
         if where == "table":
             atoms.add(("on-table", bowl))
         elif where == "lifted":
             atoms.add(("lifted", bowl))
         elif where == "over":
-            atoms.add(("over-mixing-bowl", bowl, N.MIXER))
+            atoms.add(("over-mixing-bowl", bowl, vocab.MIXER))
         elif where == "discarded":
             atoms.add(("discarded", bowl))
     atoms.update(("tipped", b) for b in world.tipped)
     atoms.update(("poured", b) for b in world.poured)
-    for vessel, name in ((MIXING_BOWL, N.MIXER), (PAN, N.PAN)):
+    for vessel, name in ((MIXING_BOWL, vocab.MIXER), (PAN, vocab.PAN)):
         atoms.add(("nonempty", name) if world.content(vessel) else ("empty", name))
-    atoms.add(("mixing-bowl-on-table", N.MIXER) if world.mixer == "table" else ("over-pan", N.MIXER, N.PAN))
+    atoms.add(("mixing-bowl-on-table", vocab.MIXER) if world.mixer == "table" else ("over-pan", vocab.MIXER, vocab.PAN))
     if world.mixer_tipped:
-        atoms.add(("mixing-bowl-tipped", N.MIXER))
+        atoms.add(("mixing-bowl-tipped", vocab.MIXER))
     if world.spatula == "table":
-        atoms.update({("spatula-on-table", N.SPATULA), ("spatula-free", N.SPATULA)})
+        atoms.update({("spatula-on-table", vocab.SPATULA), ("spatula-free", vocab.SPATULA)})
     elif world.spatula == "hand":
-        atoms.add(("spatula-free", N.SPATULA))
+        atoms.add(("spatula-free", vocab.SPATULA))
     else:
-        atoms.add(("spatula-in", N.SPATULA, N.MIXER))
+        atoms.add(("spatula-in", vocab.SPATULA, vocab.MIXER))
     if world.pan == "table":
-        atoms.add(("pan-on-table", N.PAN))
+        atoms.add(("pan-on-table", vocab.PAN))
     elif world.pan == "oven":
-        atoms.add(("pan-in-oven", N.PAN, N.OVEN))
+        atoms.add(("pan-in-oven", vocab.PAN, vocab.OVEN))
     if world.greased:
-        atoms.add(("greased", N.PAN))
-    atoms.add(("door-open", N.OVEN) if world.door == "open" else ("door-closed", N.OVEN))
+        atoms.add(("greased", vocab.PAN))
+    atoms.add(("door-open", vocab.OVEN) if world.door == "open" else ("door-closed", vocab.OVEN))
     if world.handle_located:
-        atoms.add(("handle-located", N.OVEN))
+        atoms.add(("handle-located", vocab.OVEN))
     if world.setpoint is not None:
-        atoms.add(("oven-hot", N.OVEN))
+        atoms.add(("oven-hot", vocab.OVEN))
     return frozenset(atoms)
 
 
@@ -293,11 +247,12 @@ Result = World | str
 
 def _malformed(world: World, operator: str, args: tuple[str, ...]) -> str | None:
     """Why ``operator(args)`` is not a motion this kitchen can run (wrong arity, unknown object)."""
-    types = N.OPERATORS[operator][0]
+    types = vocab.OPERATORS[operator][0]
     if len(args) != len(types):
         return f"{operator} takes {len(types)} arguments ({', '.join(types)}), got {len(args)}"
-    known = {"arm": set(N.ARMS), "pos": set(N.POSITIONS), "bowl": set(dict(world.bowls)), "mixer": {N.MIXER},
-             "pan": {N.PAN}, "spatula": {N.SPATULA}, "oven": {N.OVEN}, "location": {N.TABLE, N.OVEN_FRONT}}
+    known = {"arm": set(vocab.ARMS), "pos": set(vocab.POSITIONS), "bowl": set(dict(world.bowls)),
+             "mixer": {vocab.MIXER}, "pan": {vocab.PAN}, "spatula": {vocab.SPATULA}, "oven": {vocab.OVEN},
+             "location": {vocab.TABLE, vocab.OVEN_FRONT}}
     for arg, typ in zip(args, types, strict=True):
         if arg not in known.get(typ, set()):
             return f"{operator}: {arg!r} is no {typ} of this kitchen"
@@ -310,11 +265,11 @@ def _need_free(world: World, arm: str) -> str | None:
 
 
 def _at_table(world: World) -> str | None:
-    return None if world.base == N.TABLE else f"the base is at {world.base}, not at the table"
+    return None if world.base == vocab.TABLE else f"the base is at {world.base}, not at the table"
 
 
 def _at_oven(world: World) -> str | None:
-    return None if world.base == N.OVEN_FRONT else f"the base is at {world.base}, not in front of the oven"
+    return None if world.base == vocab.OVEN_FRONT else f"the base is at {world.base}, not in front of the oven"
 
 
 def _detect(world: World, args: tuple[str, ...], params: Mapping[str, Any]) -> Result:
@@ -322,7 +277,7 @@ def _detect(world: World, args: tuple[str, ...], params: Mapping[str, Any]) -> R
 
 
 def _grasp_bowl(world: World, args: tuple[str, ...], params: Mapping[str, Any]) -> Result:
-    arm, bowl, pos = args[0], args[1], N.clock_of(args[2])
+    arm, bowl, pos = args[0], args[1], vocab.clock_of(args[2])
     problem = _need_free(world, arm) or _at_table(world)
     if problem:
         return problem
@@ -396,15 +351,15 @@ def _grasp_spatula(world: World, args: tuple[str, ...], params: Mapping[str, Any
         return problem
     if world.spatula != "table":
         return "the spatula is not on the table"
-    return replace(world.with_hand(args[0], (N.SPATULA, "")), spatula="hand")
+    return replace(world.with_hand(args[0], (vocab.SPATULA, "")), spatula="hand")
 
 
 def _put_down_spatula(world: World, args: tuple[str, ...], params: Mapping[str, Any]) -> Result:
-    return _holds(world, args[0], N.SPATULA) or replace(world.with_hand(args[0], None), spatula="table")
+    return _holds(world, args[0], vocab.SPATULA) or replace(world.with_hand(args[0], None), spatula="table")
 
 
 def _plunge(world: World, args: tuple[str, ...], params: Mapping[str, Any]) -> Result:
-    problem = _holds(world, args[0], N.SPATULA) or _holds(world, args[2], MIXING_BOWL)
+    problem = _holds(world, args[0], vocab.SPATULA) or _holds(world, args[2], MIXING_BOWL)
     return problem or replace(world, spatula="in-bowl")
 
 
@@ -415,7 +370,7 @@ def _mix(world: World, args: tuple[str, ...], params: Mapping[str, Any]) -> Resu
 
 
 def _wipe(world: World, args: tuple[str, ...], params: Mapping[str, Any]) -> Result:
-    return _holds(world, args[0], N.SPATULA) or replace(world, spatula="hand")
+    return _holds(world, args[0], vocab.SPATULA) or replace(world, spatula="hand")
 
 
 def _lift_over_pan(world: World, args: tuple[str, ...], params: Mapping[str, Any]) -> Result:
@@ -585,7 +540,7 @@ def _neutral(world: World) -> World:
         if what in dict(world.bowls) and world.bowl(what) in ("lifted", "over"):
             world = world.with_bowl(what, "discarded" if what in world.poured else "table")
         if what == PAN:
-            world = replace(world, pan="table" if world.base == N.TABLE else "oven")
+            world = replace(world, pan="table" if world.base == vocab.TABLE else "oven")
     return replace(world, hands=(), spatula="table", mixer="table", mixer_tipped=False, tipped=frozenset())
 
 
@@ -597,17 +552,17 @@ def assist(world: World, goal: Iterable[Atom], minutes: float) -> World:
         name = atom[0]
         if name in ("poured", "discarded") and atom[1] in dict(world.bowls):
             bowl = atom[1]
-            ingredient = N.ingredient_of(bowl)
+            ingredient = vocab.ingredient_of(bowl)
             if ingredient not in world.content(MIXING_BOWL):
                 world = world.with_content(MIXING_BOWL, world.content(MIXING_BOWL) + (ingredient,))
             world = replace(world.with_bowl(bowl, "discarded").with_content(bowl, ()), poured=world.poured | {bowl})
         elif name == "mixed":
             world = replace(world, outcomes=world.outcomes | {"mixed"})
-        elif name == "empty" and atom[1] == N.MIXER:
+        elif name == "empty" and atom[1] == vocab.MIXER:
             world = world.with_content(PAN, world.content(PAN) + world.content(MIXING_BOWL)).with_content(
                 MIXING_BOWL, ())
-        elif name == "nonempty" and atom[1] == N.PAN and not world.content(PAN):
-            poured = tuple(N.ingredient_of(b) for b, _ in world.bowls if b in world.poured)
+        elif name == "nonempty" and atom[1] == vocab.PAN and not world.content(PAN):
+            poured = tuple(vocab.ingredient_of(b) for b, _ in world.bowls if b in world.poured)
             world = world.with_content(PAN, poured or ("batter",))
         elif name in ("oven-set", "oven-hot") and world.setpoint is None:
             world = replace(world, setpoint=350.0, set_at=world.clock, outcomes=world.outcomes | {"oven-set"})

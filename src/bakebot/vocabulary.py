@@ -1,8 +1,10 @@
-"""The predicate vocabulary: the contract between the planner and the robot.
+"""The predicate and object vocabulary: the contract between the planner, the executor and the robot.
 
-The motion-level domain is ``bakebot/data/pddl/domain.pddl`` (STRIPS, typed, no negative
-preconditions). This module names its objects, predicates and operators so that the
-planner, the executor and the simulated robot speak the same words.
+A leaf module (it imports the standard library only): ``plan``, ``robot`` and ``execute``
+all speak these words and none of them needs another to do so. The motion-level domain
+is ``bakebot/data/pddl/domain.pddl`` (STRIPS, typed, no negative preconditions). This
+module names its objects, predicates, operators and grasp positions so that the planner,
+the executor and the robot speak the same words.
 
 Ground atoms
     An :data:`Atom` is a tuple ``(predicate, *objects)``, e.g.
@@ -55,6 +57,23 @@ OVEN = "oven"
 TABLE = "table"
 OVEN_FRONT = "oven-front"
 LOCATIONS: tuple[str, ...] = (TABLE, OVEN_FRONT)
+#: the mixing bowl as a planning object (the ``mixer`` type)
+MIXER = MIXING_BOWL
+
+#: o'clock grasp positions on a bowl's rim, in the order they are tried: facing the robot first
+GRASP_POSITIONS: tuple[str, ...] = ("6", "3", "9", "12")
+_POSITION_OBJECTS = {"12": "p12", "3": "p3", "6": "p6", "9": "p9"}
+_CLOCKS = {v: k for k, v in _POSITION_OBJECTS.items()}
+
+
+def position(clock: str) -> str:
+    """The planning object of an o'clock grasp position: ``"6"`` -> ``"p6"``."""
+    return _POSITION_OBJECTS[clock]
+
+
+def clock_of(position_object: str) -> str:
+    """The o'clock position of a grasp position object: ``"p6"`` -> ``"6"``."""
+    return _CLOCKS[position_object]
 
 
 def bowl(ingredient_id: str) -> str:
