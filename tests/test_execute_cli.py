@@ -80,10 +80,14 @@ def test_sigterm_leaves_a_resumable_run(tmp_path: Path) -> None:
     while not (cut / "checkpoint.json").exists() and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(0.3)
+    # while it runs, the folder is its own: a second run there is refused, naming the folder and the process
+    code, out = run("run", AFGHAN, "--partner", "auto", "--gold", "--out", str(cut))
+    assert code == 2 and str(cut) in out and f"process {proc.pid}" in out, out
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=30)
-    assert proc.returncode == 130, err
-    assert "--resume" in err
+    assert proc.returncode == 143, err
+    assert "terminated" in err and "--resume" in err
+    assert not (cut / "report.json").exists()
     position = json.loads((cut / "checkpoint.json").read_text())["position"]
     assert position >= 1
     resumed = subprocess.run([*base, "run", "--resume", str(cut)], env=env, capture_output=True, text=True,
@@ -95,6 +99,37 @@ def test_sigterm_leaves_a_resumable_run(tmp_path: Path) -> None:
     a = json.loads((cut / "report.json").read_text())
     b = json.loads((whole / "report.json").read_text())
     assert a["final_world"] == b["final_world"] and a["steps"] == b["steps"]
+
+
+def test_a_held_run_folder_is_refused_and_a_finished_one_needs_force(tmp_path: Path) -> None:
+    from bakebot.execute.run import RunOptions, start
+    from bakebot.pipeline import action_plan
+
+    folder = tmp_path / "run"
+    with start(action_plan(AFGHAN, gold=True), RunOptions(), folder):
+        code, out = run("run", AFGHAN, "--partner", "auto", "--gold", "--out", str(folder))
+        assert code == 2 and "another bakebot run" in out and f"process {os.getpid()}" in out, out
+        code, out = run("run", "--resume", str(folder))
+        assert code == 2 and "another bakebot run" in out, out
+    code, out = run("run", AFGHAN, "--partner", "auto", "--gold", "--out", str(folder))
+    assert code == 0, out
+    first = (folder / "report.json").read_text()
+    code, out = run("run", AFGHAN, "--partner", "auto", "--gold", "--seed", "1", "--out", str(folder))
+    assert code == 2 and "--force" in out and "--resume" in out, out
+    assert (folder / "report.json").read_text() == first  # the finished run is left alone
+    code, out = run("run", AFGHAN, "--partner", "auto", "--gold", "--seed", "1", "--force", "--out", str(folder))
+    assert code == 0, out
+    assert json.loads((folder / "report.json").read_text())["seed"] == 1
+
+
+def test_trials_infers_the_actions_of_a_text_recipe() -> None:
+    code, out = run("trials", str(demo_recipe(ext="txt")), "-n", "2", "--faults", "paper", "--recovery", "paper",
+                    "--json", "--processes", "1")
+    assert code == 0, out
+    d = json.loads(out)
+    assert d["runs"] == 2 and set(d["stop_reasons"]) <= {"serious-fault", "out-of-tries", "partner-refused"}
+    code, out = run("trials", str(demo_recipe(ext="txt")), "-n", "1", "--gold")
+    assert code == 2 and "no gold actions" in out
 
 
 def test_dev_recipes_finish_with_the_scripted_partner(corpus_root: Path, tmp_path: Path) -> None:

@@ -3,11 +3,21 @@
 from __future__ import annotations
 
 import math
+from collections import Counter
 
 import pytest
 
 from bakebot.data import demo_recipe
-from bakebot.execute.trials import PAPER_FINISHED, PAPER_RUNS, TrialSummary, compare, run_trials, trials
+from bakebot.execute.report import StopReason
+from bakebot.execute.trials import (
+    PAPER_FINISHED,
+    PAPER_RUNS,
+    TrialSummary,
+    compare,
+    run_trials,
+    summarise,
+    trials,
+)
 from bakebot.kitchen import ActionPlan
 from bakebot.pipeline import action_plan
 from bakebot.robot import load_fault_profile
@@ -37,6 +47,15 @@ def test_trials_returns_the_figures_and_is_seeded(afghan: ActionPlan) -> None:
     assert {"runs", "finished", "mean_minutes", "std_minutes", "minutes_by_primitive", "faults"} <= set(d)
     b = trials(afghan, n=4, faults="paper", recovery="paper", seed=11, processes=2)
     assert a == b  # in parallel processes or not, one seed gives one result
+
+
+def test_stopped_runs_are_counted_by_why_they_stopped(afghan: ActionPlan) -> None:
+    reports = run_trials(afghan, n=8, faults="paper", recovery="paper", seed=0, processes=1)
+    summary = summarise(reports, "paper", "paper", 0)
+    stopped = [r for r in reports if not r.finished]
+    assert stopped and sum(summary.stop_reasons.values()) == len(stopped) == summary.runs - summary.finished
+    assert summary.stop_reasons == dict(Counter(r.outcome.value for r in stopped))
+    assert set(summary.stop_reasons) <= {StopReason.SERIOUS_FAULT.value, StopReason.OUT_OF_TRIES.value}
 
 
 def test_no_faults_every_run_finishes(afghan: ActionPlan) -> None:
