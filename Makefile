@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 DEMO_RECIPE := src/bakebot/data/recipes/afghan-biscuits.txt
 
 demo: $(STAMP)
-	$(BIN)/bakebot run $(DEMO_RECIPE) --partner auto --seed 0 --out runs/demo
+	$(BIN)/bakebot run $(DEMO_RECIPE) --partner auto --seed 0 --out runs/demo --force
 
 test: check pytest
 
