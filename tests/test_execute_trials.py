@@ -7,7 +7,7 @@ import math
 import pytest
 
 from bakebot.data import demo_recipe
-from bakebot.execute.trials import PAPER_FINISHED, PAPER_RUNS, TrialSummary, compare, run_trials, trials
+from bakebot.evaluate.trials import PAPER_FINISHED, PAPER_RUNS, TrialSummary, compare, run_trials, trials
 from bakebot.kitchen import ActionPlan
 from bakebot.pipeline import action_plan
 from bakebot.robot import load_fault_profile

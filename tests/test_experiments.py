@@ -9,7 +9,7 @@ from typing import Any
 import pytest
 
 from bakebot.corpus import CorpusRecipe, recipe_from_dict
-from bakebot.experiments import (
+from bakebot.evaluate.experiments import (
     RECIPE_PNG,
     SENTENCE_PNG,
     Settings,

@@ -106,9 +106,8 @@ def test_train_takes_both_regularisation_strengths(tmp_path: Path) -> None:
 @pytest.fixture
 def evaluated(monkeypatch: pytest.MonkeyPatch) -> list[Grounder]:
     """The models `bakebot evaluate` scores, as it scores them."""
-    import sys
+    from bakebot.evaluate import grounding as ev
 
-    ev = sys.modules["bakebot.language.evaluate"]  # the package exports a function of the same name
     seen: list[Grounder] = []
     real = ev.evaluate
 

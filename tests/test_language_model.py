@@ -9,12 +9,12 @@ import pytest
 
 from bakebot.corpus import CorpusRecipe, load_corpus
 from bakebot.errors import BakebotError, ModelError
+from bakebot.evaluate.grounding import differences, end_state, evaluate
+from bakebot.evaluate.protocol import folds
 from bakebot.kitchen import EXTENDED, PAPER_2012, Kind, KitchenState, bake, human, mix, pour, preheat, run, scrape
 from bakebot.language import Grounder, code_hash, data_hash, load_model
-from bakebot.language.evaluate import differences, end_state, evaluate
 from bakebot.language.features import FEATURE_GROUPS, in_groups
 from bakebot.language.model import lenient_states, recipe_words
-from bakebot.language.protocol import folds
 
 FIXTURES = Path(__file__).parent / "fixtures" / "language"
 
@@ -400,7 +400,7 @@ def test_evaluate_tells_a_search_error_from_a_model_error() -> None:
 
 
 def test_bench_reports_parse_times_and_their_growth(fitted: Grounder, recipes: list[CorpusRecipe]) -> None:
-    from bakebot.language.bench import bench
+    from bakebot.evaluate.parse_bench import bench
 
     out = bench(recipes[:3], fitted, repeat=2)
     per = out["parse_ms_per_recipe"]
@@ -416,7 +416,7 @@ def test_bench_reports_parse_times_and_their_growth(fitted: Grounder, recipes: l
 def test_the_paper_protocol_searches_the_paper_features_as_the_papers_code(monkeypatch: pytest.MonkeyPatch) -> None:
     from types import SimpleNamespace
 
-    from bakebot.language import protocol
+    from bakebot.evaluate import protocol
 
     jobs: list[protocol.Job] = []
 
@@ -455,7 +455,7 @@ def test_data_curve_grows_nested_training_sets_against_one_test_set(monkeypatch:
     import math
     from types import SimpleNamespace
 
-    from bakebot.language import protocol
+    from bakebot.evaluate import protocol
 
     assert protocol.doubling_sizes(114) == [5, 10, 20, 40, 80, 114]
     assert protocol.doubling_sizes(40) == [5, 10, 20, 40]

@@ -8,9 +8,9 @@ from pathlib import Path
 import pytest
 
 from bakebot.errors import ConfigError, PlanError
+from bakebot.evaluate.planner_bench import bench_planner, demo_action_plan
 from bakebot.kitchen import ActionPlan, SentenceActions, parse_actions
 from bakebot.plan import assemble, known_profiles, load_profile
-from bakebot.plan.bench import bench_planner, demo_action_plan
 from bakebot.plan.machine import ABORTED, DONE, state_names, to_machine
 from bakebot.plan.motions import plan_motions
 from bakebot.plan.render import draw_png, to_dot

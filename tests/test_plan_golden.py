@@ -15,8 +15,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from bakebot.evaluate.planner_bench import demo_action_plan
 from bakebot.plan import assemble
-from bakebot.plan.bench import demo_action_plan
 from bakebot.plan.motions import plan_motions
 
 GOLDEN = """\

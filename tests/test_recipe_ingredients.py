@@ -7,7 +7,8 @@ from pathlib import Path
 import pytest
 
 from bakebot.corpus import load_corpus
-from bakebot.recipe import id_agreement, ingredient_ids, kitchen, parse_line
+from bakebot.evaluate.ids import id_agreement
+from bakebot.recipe import ingredient_ids, kitchen, parse_line
 
 
 @pytest.mark.parametrize(

@@ -7,7 +7,8 @@ from pathlib import Path
 import pytest
 
 from bakebot.corpus import load_corpus
-from bakebot.recipe import evaluate_segmentation, split_sentences
+from bakebot.evaluate.segmentation import evaluate_segmentation
+from bakebot.recipe import split_sentences
 
 
 @pytest.mark.parametrize(

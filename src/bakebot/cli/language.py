@@ -16,7 +16,7 @@ from bakebot.language import Grounder, data_hash, load_model
 from bakebot.language.features import FEATURE_GROUPS
 
 if TYPE_CHECKING:
-    from bakebot.language.protocol import Job
+    from bakebot.evaluate.protocol import Job
 
 LOW_P = 0.5
 
@@ -222,7 +222,7 @@ def evaluate_cmd(
             raise BakebotError(f"unknown protocol {protocol!r}; the known one is 'paper'")
         _paper(_corpus_dirs(corpus, "bakebot-2012"), splits, seed, learning_curve, out, as_json, config)
         return
-    from bakebot.language.evaluate import evaluate
+    from bakebot.evaluate.grounding import evaluate
     from bakebot.recipe import split_sentences
 
     recipes = _load(_corpus_dirs(corpus, "bakebot/dev"))
@@ -265,7 +265,7 @@ def _show_errors(n_wrong: int, errors: dict[str, int], search_errors: int) -> No
 
 
 def _segmentation(dirs: list[Path], as_json: bool) -> None:
-    from bakebot.recipe import evaluate_segmentation
+    from bakebot.evaluate.segmentation import evaluate_segmentation
 
     score = evaluate_segmentation(_load(dirs))
     d = score.as_dict()
@@ -291,7 +291,7 @@ def _progress(as_json: bool) -> Callable[[Job, dict[str, Any]], None] | None:
 def _cross_validate(
     dirs: list[Path], k: int, seed: int, out: Path, as_json: bool, config: dict[str, object], show: int | None
 ) -> None:
-    from bakebot.language.protocol import cross_validate
+    from bakebot.evaluate.protocol import cross_validate
 
     recipes = _load(dirs)
     res = cross_validate(recipes, k=k, seed=seed, cache=out / "cache", progress=_progress(as_json), config=config)
@@ -315,8 +315,8 @@ def _cross_validate(
 
 def _data_curve(train_dirs: list[Path], test_dirs: list[Path], orders: int, seed: int, out: Path,
                 as_json: bool) -> None:
+    from bakebot.evaluate.protocol import data_curve
     from bakebot.files import write_text_atomic
-    from bakebot.language.protocol import data_curve
 
     train, test = _load(train_dirs), _load(test_dirs)
     c = data_curve(train, test, n_orders=orders, seed=seed, cache=out / "cache", progress=_progress(as_json))
@@ -347,7 +347,7 @@ def _settings(config: dict[str, object], lead: str = "") -> str:
 def _paper(
     dirs: list[Path], splits: int, seed: int, curve: bool, out: Path, as_json: bool, config: dict[str, object]
 ) -> None:
-    from bakebot.language.protocol import (
+    from bakebot.evaluate.protocol import (
         CURVE_METRICS,
         METRICS,
         PAPER_FIGURES,
@@ -402,9 +402,9 @@ def bench_cmd(
     as_json: Annotated[bool, typer.Option("--json")] = False,
 ) -> None:
     """Parse time per recipe, training time, and how parse time grows with sentences and ingredients."""
-    from bakebot.language.bench import bench
+    from bakebot.evaluate.parse_bench import bench
+    from bakebot.evaluate.planner_bench import bench_planner
     from bakebot.pipeline import gold_action_plan
-    from bakebot.plan.bench import bench_planner
 
     recipes = _load(_corpus_dirs(corpus, "bakebot/dev"))
     result = bench(recipes, load_model(model), repeat=repeat,

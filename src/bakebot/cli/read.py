@@ -10,7 +10,8 @@ import typer
 
 from bakebot.corpus import corpus_files, load_corpus
 from bakebot.errors import CorpusError
-from bakebot.recipe import Recipe, id_agreement, read_recipe
+from bakebot.evaluate.ids import id_agreement
+from bakebot.recipe import Recipe, read_recipe
 
 
 def register(app: typer.Typer) -> None:

@@ -16,13 +16,13 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 from rich.table import Table
 
 from bakebot.errors import BakebotError
+from bakebot.evaluate.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, TrialSummary, compare, trials
 from bakebot.execute import checkpoint as ckpt
 from bakebot.execute import planning as P
 from bakebot.execute.events import Event, Observer
 from bakebot.execute.report import RunReport
 from bakebot.execute.session import RunOptions, baking_plan, prepare, read_options, resume
 from bakebot.execute.timeline import Timeline
-from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, TrialSummary, compare, trials
 from bakebot.kitchen import format_actions
 from bakebot.robot.world import World
 

@@ -8,7 +8,7 @@
   fault or when the tries run out).
 * :mod:`~bakebot.execute.events`: events and the observers attached from outside.
 * :mod:`~bakebot.execute.checkpoint`: atomic checkpoints; :mod:`~bakebot.execute.session`
-  builds and resumes a run; :mod:`~bakebot.execute.trials` repeats one recipe many times.
+  builds and resumes a run (:mod:`bakebot.evaluate.trials` repeats one recipe many times).
 * :mod:`~bakebot.execute.report` and :mod:`~bakebot.execute.timeline`: what a run leaves.
 
 Choices where the paper is silent: a grasp position is chosen at planning time among
@@ -23,7 +23,6 @@ from bakebot.execute.executor import Executor
 from bakebot.execute.policy import FULL, PAPER, POLICIES, Policy, get_policy
 from bakebot.execute.report import RunReport, StepRecord
 from bakebot.execute.session import RunOptions, prepare, resume
-from bakebot.execute.trials import TrialSummary, run_trials, summarise, trials
 
 __all__ = [
     "FULL",
@@ -38,11 +37,7 @@ __all__ = [
     "RunOptions",
     "RunReport",
     "StepRecord",
-    "TrialSummary",
     "get_policy",
     "prepare",
     "resume",
-    "run_trials",
-    "summarise",
-    "trials",
 ]

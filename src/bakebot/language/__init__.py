@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from bakebot.language.evaluate import Scores, evaluate
 from bakebot.language.model import Grounder, code_hash, data_hash
 from bakebot.language.search import Candidate, RecipePath
 
@@ -26,10 +25,8 @@ __all__ = [
     "Candidate",
     "Grounder",
     "RecipePath",
-    "Scores",
     "code_hash",
     "data_hash",
     "default_model_path",
-    "evaluate",
     "load_model",
 ]

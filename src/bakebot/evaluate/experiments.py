@@ -14,7 +14,7 @@ The sections:
 5. repeated trials of the bundled Afghan Biscuits on the simulated robot (5.1).
 
 The slow part (training one model per split and training size) goes through the
-resumable cache of :mod:`bakebot.language.protocol`; an interrupted run resumes.
+resumable cache of :mod:`bakebot.evaluate.protocol`; an interrupted run resumes.
 """
 
 from __future__ import annotations
@@ -29,10 +29,10 @@ from typing import Any
 from bakebot.corpus import CorpusRecipe, default_corpus, load_corpus
 from bakebot.corpus.stats import UNSUPPORTED_2012
 from bakebot.errors import BakebotError
+from bakebot.evaluate.protocol import CURVE_METRICS as PAPER_CURVES
+from bakebot.evaluate.protocol import search_errors_text
 from bakebot.files import write_text_atomic
 from bakebot.kitchen import Kind
-from bakebot.language.protocol import CURVE_METRICS as PAPER_CURVES
-from bakebot.language.protocol import search_errors_text
 
 CURVE_SIZES = (1, 5, 10, 15, 20, 25, 30, 35, 40, 45)
 QUICK_CURVE_SIZES = (1, 10, 45)
@@ -192,7 +192,8 @@ def _load(root: Path, sub: str) -> tuple[list[CorpusRecipe], list[str]]:
 
 
 def _dev_scores(recipes: Sequence[CorpusRecipe]) -> dict[str, Any]:
-    from bakebot.language import default_model_path, evaluate, load_model
+    from bakebot.evaluate.grounding import evaluate
+    from bakebot.language import default_model_path, load_model
     from bakebot.language.model import code_hash
     from bakebot.recipe import split_sentences
 
@@ -206,7 +207,7 @@ def _dev_scores(recipes: Sequence[CorpusRecipe]) -> dict[str, Any]:
 
 def _trials(n: int, seed: int, workers: int | None) -> dict[str, Any]:
     from bakebot.data import data_path
-    from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, trials
+    from bakebot.evaluate.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, trials
     from bakebot.pipeline import gold_action_plan
 
     plan = gold_action_plan(data_path(TRIALS_RECIPE))
@@ -235,7 +236,7 @@ def run_experiments(
     ``cache`` keeps one file per trained model, so an interrupted run resumes; ``progress`` is
     told what is being done. Returns a JSON-ready dict for :func:`write_results`.
     """
-    from bakebot.language.protocol import PAPER_FIGURES, data_curve, learning_curve, paper_protocol
+    from bakebot.evaluate.protocol import PAPER_FIGURES, data_curve, learning_curve, paper_protocol
 
     s = settings or Settings()
     root = corpus if corpus is not None else default_corpus()
@@ -312,7 +313,7 @@ _TITLES = {
 
 def write_results(results: dict[str, Any], out_dir: Path) -> list[Path]:
     """Write ``results.json``, the two PNGs and ``RESULTS.md`` into ``out_dir``; returns their paths."""
-    from bakebot.language.protocol import plot_learning_curve
+    from bakebot.evaluate.protocol import plot_learning_curve
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)

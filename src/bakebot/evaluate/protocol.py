@@ -23,14 +23,14 @@ import numpy as np
 
 from bakebot.corpus import CorpusRecipe
 from bakebot.errors import ModelError
+from bakebot.evaluate.grounding import evaluate
 from bakebot.files import atomic_path, write_text_atomic
-from bakebot.language.evaluate import evaluate
 from bakebot.language.model import Grounder, code_hash
 
 METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers",
            "sentence_accuracy_end_state", "recipe_accuracy_end_state")
 #: the paper's figures (one test split of 15 recipes): its evaluator counted a sentence or a
-#: recipe right when it left the gold end state (:func:`bakebot.language.evaluate.end_state`)
+#: recipe right when it left the gold end state (:func:`bakebot.evaluate.grounding.end_state`)
 PAPER_FIGURES = {"sentence_accuracy_end_state": 0.49, "recipe_accuracy_end_state": 4 / 15}
 #: how each feature set searches in the paper's protocol: the ``paper`` features as the
 #: paper's code searched (beam 10, depth 7 per sentence; the recipe beam of 2 is the default)
