@@ -8,8 +8,7 @@ from collections import Counter
 import pytest
 
 from bakebot.data import demo_recipe
-from bakebot.execute.report import StopReason
-from bakebot.execute.trials import (
+from bakebot.evaluate.trials import (
     PAPER_FINISHED,
     PAPER_RUNS,
     TrialSummary,
@@ -18,6 +17,7 @@ from bakebot.execute.trials import (
     summarise,
     trials,
 )
+from bakebot.execute.report import StopReason
 from bakebot.kitchen import ActionPlan
 from bakebot.pipeline import action_plan
 from bakebot.robot import load_fault_profile

@@ -5,11 +5,11 @@ from __future__ import annotations
 import json
 
 import pytest
+from bakebot.execute.trials import TrialSummary
 
 from bakebot.data import demo_recipe
 from bakebot.execute.events import Event, EventKind
 from bakebot.execute.report import StepOutcome, StepRecord
-from bakebot.execute.trials import TrialSummary
 from bakebot.kitchen import ActionPlan
 from bakebot.pipeline import action_plan
 from bakebot.robot import World

@@ -16,11 +16,11 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 from rich.table import Table
 
 from bakebot.errors import BakebotError
+from bakebot.evaluate.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, TrialSummary, compare, trials
 from bakebot.execute.events import Event, EventKind, Observer
 from bakebot.execute.report import RunReport, StepOutcome, StopReason
 from bakebot.execute.run import REPORT, Run, RunOptions, resume, start
 from bakebot.execute.timeline import TIMELINE, Timeline
-from bakebot.execute.trials import PAPER_FINISHED, PAPER_MEAN_MINUTES, PAPER_RUNS, TrialSummary, compare, trials
 from bakebot.kitchen import ActionPlan, format_actions
 from bakebot.plan import BakingPlan, Partner, PartnerAnswer
 from bakebot.robot.world import World

@@ -10,7 +10,7 @@
 * :mod:`~bakebot.execute.run`: the run as one library call, :func:`cook` (or
   :func:`start` / :func:`resume` and :meth:`Run.cook`): the plan assembled once, the robot
   built by name or factory with its faults, the run folder locked, run.json, report.json.
-* :mod:`~bakebot.execute.checkpoint`: atomic checkpoints; :mod:`~bakebot.execute.trials`
+* :mod:`~bakebot.execute.checkpoint`: atomic checkpoints; :mod:`bakebot.evaluate.trials`
   repeats one recipe many times.
 * :mod:`~bakebot.execute.report` and :mod:`~bakebot.execute.timeline`: what a run leaves.
 
@@ -26,7 +26,6 @@ from bakebot.execute.executor import Executor
 from bakebot.execute.policy import FULL, PAPER, POLICIES, Policy, get_policy
 from bakebot.execute.report import RunReport, StepOutcome, StepRecord, StopReason
 from bakebot.execute.run import Run, RunOptions, cook, resume, start
-from bakebot.execute.trials import TrialSummary, run_trials, summarise, trials
 
 __all__ = [
     "FULL",
@@ -45,12 +44,8 @@ __all__ = [
     "StepOutcome",
     "StepRecord",
     "StopReason",
-    "TrialSummary",
     "cook",
     "get_policy",
     "resume",
-    "run_trials",
     "start",
-    "summarise",
-    "trials",
 ]
