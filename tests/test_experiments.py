@@ -9,16 +9,8 @@ from typing import Any
 import pytest
 
 from bakebot.corpus import CorpusRecipe, recipe_from_dict
-from bakebot.evaluate.experiments import (
-    RECIPE_PNG,
-    SENTENCE_PNG,
-    Settings,
-    coverage,
-    coverage_by_profile,
-    paper_coverage,
-    run_experiments,
-    write_results,
-)
+from bakebot.evaluate.coverage import by_profile, coverage, coverage_by_corpus, gold_sentences, not_human, paper_count
+from bakebot.evaluate.experiments import RECIPE_PNG, SENTENCE_PNG, Settings, run_experiments, write_results
 from bakebot.plan import load_profile
 
 SECTIONS = (
@@ -54,27 +46,35 @@ def tiny() -> CorpusRecipe:
     ])
 
 
+def _by_profile(recipes: list[CorpusRecipe], primitives: frozenset[str]) -> dict[str, Any]:
+    return coverage(gold_sentences(recipes), by_profile(primitives)).as_dict()
+
+
 def test_coverage_by_profile(tiny: CorpusRecipe) -> None:
-    paper = coverage_by_profile([tiny], load_profile("paper").primitives)
+    paper = _by_profile([tiny], load_profile("paper").primitives)
     assert (paper["sentences"], paper["alone"], paper["unsupported"]) == (6, 2, 4)
     assert paper["coverage"] == round(2 / 6, 4)
     assert paper["empty_sentences"] == 1
     assert paper["unsupported_kinds"] == {"human": 2, "wait": 2, "grease": 1}
-    ext = coverage_by_profile([tiny], load_profile("extended").primitives)
+    ext = _by_profile([tiny], load_profile("extended").primitives)
     assert (ext["alone"], ext["unsupported"]) == (4, 2)
     assert ext["unsupported_kinds"] == {"human": 2}
     # even a profile with every primitive leaves human() to the partner
-    assert coverage_by_profile([tiny], frozenset({"pour", "mix", "grease", "wait", "human"}))["alone"] == 4
+    assert _by_profile([tiny], frozenset({"pour", "mix", "grease", "wait", "human"}))["alone"] == 4
+    # the model's scores count everything but human() as done alone
+    assert coverage(gold_sentences([tiny]), not_human).alone == 4
+    assert coverage([], not_human).share == 0.0
 
 
 def test_coverage_of_the_2012_language() -> None:
     old = _recipe([["pour(a)", "mix()"], ["noop()"], ["grease()"], ["frost()"], ["preheat(350)", "bake(10)"]], True)
-    cov = coverage({"bakebot-2012": [old]})["bakebot-2012"]
+    cov = coverage_by_corpus({"bakebot-2012": [old]})["bakebot-2012"]
     assert cov["paper"]["alone"] == 2
     assert cov["paper"]["unsupported_kinds"] == {"noop": 1, "grease": 1, "frost": 1}
     assert cov["extended"]["alone"] == 3
     # the paper counted only noop and grease as unsupported
-    assert paper_coverage([old]) == cov["paper_definition"]
+    assert coverage(gold_sentences([old]), paper_count).as_dict(empty=False) == cov["paper_definition"]
+    assert "empty_sentences" not in cov["paper_definition"]
     assert cov["paper_definition"]["alone"] == 3
     assert cov["paper_definition"]["unsupported_kinds"] == {"noop": 1, "grease": 1}
 

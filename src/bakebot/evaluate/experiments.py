@@ -20,32 +20,27 @@ resumable cache of :mod:`bakebot.evaluate.protocol`; an interrupted run resumes.
 from __future__ import annotations
 
 import json
-from collections import Counter
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 from bakebot.corpus import CorpusRecipe, default_corpus, load_corpus
-from bakebot.corpus.stats import UNSUPPORTED_2012
 from bakebot.errors import BakebotError
+from bakebot.evaluate.coverage import COVERAGE_CORPORA, coverage_by_corpus
 from bakebot.evaluate.protocol import CURVE_METRICS as PAPER_CURVES
 from bakebot.evaluate.protocol import search_errors_text
 from bakebot.files import write_text_atomic
-from bakebot.kitchen import Kind
 
 CURVE_SIZES = (1, 5, 10, 15, 20, 25, 30, 35, 40, 45)
 QUICK_CURVE_SIZES = (1, 10, 45)
 #: the training sizes of a quick run's data curve on dev (a full run doubles from 5 to all of train)
 QUICK_DATA_SIZES = (5, 10)
 FEATURE_SETS = ("paper", "full")
-PROFILES = ("paper", "extended")
 RECOVERIES = ("paper", "full")
 TRIALS_RECIPE = "recipes/afghan-biscuits.json"
 #: the profile the trials run under: the paper's robot (Afghan Biscuits needs nothing more)
 TRIALS_PROFILE = "paper"
-#: the corpora whose coverage is counted, as folders under the corpus root
-COVERAGE_CORPORA = ("bakebot-2012", "bakebot/train", "bakebot/dev")
 #: paper 5.3: 76% of the corpus sentences supported (README: 321 of 422; 84 noop, 17 grease)
 PAPER_COVERAGE = 0.76
 PAPER_FIGURES_NOTE = (
@@ -109,71 +104,6 @@ class Settings:
         parts += [f"--splits {self.splits}", f"--curve-splits {self.curve_splits}", f"--trials {self.trials}",
                   f"--seed {self.seed}"]
         return " ".join(parts)
-
-
-# ---------------------------------------------------------------------------------------------
-# coverage
-
-
-def done_alone_kind(kind: Kind, primitives: frozenset[str]) -> bool:
-    """Whether the robot with ``primitives`` does an action of ``kind`` alone (``human()`` never)."""
-    return kind is not Kind.HUMAN and kind.value in primitives
-
-
-def _coverage(recipes: Sequence[CorpusRecipe], lacking: Callable[[CorpusRecipe, int], set[str]]) -> dict[str, Any]:
-    """Sentences done alone (``lacking`` gives none of the kinds the robot lacks) and the kinds the rest need."""
-    sentences = alone = empty = 0
-    kinds: Counter[str] = Counter()
-    for r in recipes:
-        if not r.labelled:
-            continue
-        for i, s in enumerate(r.sentences):
-            sentences += 1
-            empty += not s.actions
-            missing = lacking(r, i)
-            alone += not missing
-            kinds.update(missing)
-    return {
-        "sentences": sentences,
-        "alone": alone,
-        "unsupported": sentences - alone,
-        "coverage": round(alone / sentences, 4) if sentences else 0.0,
-        "empty_sentences": empty,
-        "unsupported_kinds": dict(kinds.most_common()),
-    }
-
-
-def coverage_by_profile(recipes: Sequence[CorpusRecipe], primitives: frozenset[str]) -> dict[str, Any]:
-    """The share of gold sentences done alone by a robot with ``primitives``, and what the rest need.
-
-    ``unsupported_kinds`` counts the unsupported sentences by each kind of action in them the
-    robot lacks (a sentence needing two such kinds is counted under both).
-    """
-    return _coverage(recipes, lambda r, i: {
-        a.kind.value for a in r.sentences[i].actions or () if not done_alone_kind(a.kind, primitives)
-    })
-
-
-def paper_coverage(recipes: Sequence[CorpusRecipe]) -> dict[str, Any]:
-    """Coverage by the paper's own count (2012 corpus: a sentence with ``noop`` or ``grease`` is unsupported)."""
-    out = _coverage(recipes, lambda r, i: {
-        a.kind.value for a in r.sentences[i].actions or () if a.kind in UNSUPPORTED_2012
-    })
-    del out["empty_sentences"]
-    return out
-
-
-def coverage(corpora: Mapping[str, Sequence[CorpusRecipe]], profiles: Sequence[str] = PROFILES) -> dict[str, Any]:
-    """Coverage of each corpus under each capability profile (and the paper's count for the 2012 corpus)."""
-    from bakebot.plan import load_profile
-
-    prims = {p: load_profile(p).primitives for p in profiles}
-    out: dict[str, Any] = {}
-    for name, recipes in corpora.items():
-        out[name] = {p: coverage_by_profile(recipes, prims[p]) for p in profiles}
-        if name == "bakebot-2012":
-            out[name]["paper_definition"] = paper_coverage(recipes)
-    return out
 
 
 # ---------------------------------------------------------------------------------------------
@@ -265,7 +195,7 @@ def run_experiments(
     data = data_curve(corpora["bakebot/train"], corpora["bakebot/dev"], sizes=s.data_sizes, n_orders=s.data_orders,
                       seed=s.seed, cache=cache, workers=workers, progress=job_done)
     say("coverage by capability profile")
-    cov = coverage(corpora)
+    cov = coverage_by_corpus(corpora)
     say(f"trials: {s.trials} runs of Afghan Biscuits per recovery policy")
     tri = _trials(s.trials, s.seed, workers)
     return {

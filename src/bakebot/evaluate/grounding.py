@@ -4,7 +4,8 @@
 - recipe accuracy end-to-end: from the raw instruction text, with the system's own
   sentence splitting and its own predicted states, the whole sequence exact;
 - recipe accuracy with gold sentence boundaries (the paper's end-to-end figure);
-- coverage: the share of sentences without ``human()`` (gold and predicted);
+- coverage: the share of sentences without ``human()`` (gold and predicted;
+  :func:`bakebot.evaluate.coverage.coverage` with :func:`~bakebot.evaluate.coverage.not_human`);
 - the wrong sentences, and what they got wrong (an action missed or added, the
   ingredients poured, the numbers, the order): a wrong sentence may count under several;
 - sentence and recipe accuracy by end state: whether the predicted actions leave the
@@ -24,6 +25,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from bakebot.corpus import CorpusRecipe
+from bakebot.evaluate.coverage import coverage, not_human
 from bakebot.kitchen import Action, Kind, KitchenState, format_actions
 from bakebot.language.model import Grounder, recipe_words, search_missed
 
@@ -123,6 +125,8 @@ def evaluate(
 ) -> Scores:
     """Score ``model`` on labelled ``recipes``; ``splitter`` splits raw steps into sentences."""
     sc = Scores()
+    gold_actions: list[tuple[Action, ...]] = []
+    predicted_actions: list[tuple[Action, ...]] = []
     for r in recipes:
         if not r.labelled:
             continue
@@ -137,8 +141,8 @@ def evaluate(
             best = model.search(sf, start, space)[0]
             sc.sentence_correct_end_state += end_state(best.state) == end_state(states[i + 1][0])
             sc.sentences += 1
-            sc.gold_unsupported += any(a.kind is Kind.HUMAN for a in gold)
-            sc.predicted_unsupported += any(a.kind is Kind.HUMAN for a in best.actions)
+            gold_actions.append(gold)
+            predicted_actions.append(best.actions)
             if best.actions == gold:
                 sc.sentence_correct += 1
             else:
@@ -162,4 +166,6 @@ def evaluate(
             sc.recipe_correct += tuple(a for acts in e2e.steps for a in acts) == gold_flat
         else:
             sc.recipe_correct += flat == gold_flat
+    sc.gold_unsupported = coverage(gold_actions, not_human).unsupported
+    sc.predicted_unsupported = coverage(predicted_actions, not_human).unsupported
     return sc
