@@ -10,7 +10,8 @@ import pytest
 
 from bakebot.corpus import CorpusRecipe, recipe_from_dict
 from bakebot.evaluate.coverage import by_profile, coverage, coverage_by_corpus, gold_sentences, not_human, paper_count
-from bakebot.evaluate.experiments import RECIPE_PNG, SENTENCE_PNG, Settings, run_experiments, write_results
+from bakebot.evaluate.experiments import Settings, run_experiments
+from bakebot.evaluate.results import RECIPE_PNG, SENTENCE_PNG, write_results
 from bakebot.plan import load_profile
 
 SECTIONS = (

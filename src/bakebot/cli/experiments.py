@@ -30,7 +30,8 @@ def experiments_cmd(
     workers: Annotated[int | None, typer.Option(help="Parallel processes (default: the CPUs).")] = None,
 ) -> None:
     """Reproduce the paper's experiments (section 5) and write DIR/RESULTS.md beside the paper's figures."""
-    from bakebot.evaluate.experiments import Settings, run_experiments, write_results
+    from bakebot.evaluate.experiments import Settings, run_experiments
+    from bakebot.evaluate.results import write_results
 
     settings = Settings.for_mode(quick, splits, curve_splits, trials, seed)
     command = settings.command(str(corpus) if corpus is not None else None, str(out))
