@@ -1,4 +1,5 @@
-"""``bakebot train``, ``parse`` and ``evaluate`` on the bundled recipe and the fixture corpora."""
+"""``bakebot train``, ``parse``, ``explain`` and the ``evaluate`` subcommands on the bundled recipe and the fixture
+corpora."""
 
 from __future__ import annotations
 
@@ -105,7 +106,7 @@ def test_train_takes_both_regularisation_strengths(tmp_path: Path) -> None:
 
 @pytest.fixture
 def evaluated(monkeypatch: pytest.MonkeyPatch) -> list[Grounder]:
-    """The models `bakebot evaluate` scores, as it scores them."""
+    """The models `bakebot evaluate model` scores, as it scores them."""
     from bakebot.evaluate import grounding as ev
 
     seen: list[Grounder] = []
@@ -120,26 +121,26 @@ def evaluated(monkeypatch: pytest.MonkeyPatch) -> list[Grounder]:
 
 
 def test_evaluate_beam_overrides_the_models_beam_width(trained: Path, evaluated: list[Grounder]) -> None:
-    assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--beam", "3")[0] == 0
-    assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained))[0] == 0
+    assert invoke("evaluate", "model", "--corpus", str(CORPUS), "--model", str(trained), "--beam", "3")[0] == 0
+    assert invoke("evaluate", "model", "--corpus", str(CORPUS), "--model", str(trained))[0] == 0
     widths = [m.beam_width for m in evaluated]
     assert widths == [3, Grounder.load(trained).beam_width]
-    assert runner.invoke(app, ["evaluate", "--corpus", str(CORPUS), "--beam", "0"]).exit_code == 2
+    assert runner.invoke(app, ["evaluate", "model", "--corpus", str(CORPUS), "--beam", "0"]).exit_code == 2
 
 
 def test_evaluate_margin_overrides_the_models_margin(trained: Path, evaluated: list[Grounder]) -> None:
-    assert invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--margin", "2.5")[0] == 0
+    assert invoke("evaluate", "model", "--corpus", str(CORPUS), "--model", str(trained), "--margin", "2.5")[0] == 0
     margins = [m.margin for m in evaluated]
     assert margins == [2.5]
 
 
 def test_evaluate_refuses_a_margin_that_is_not_positive(capsys: pytest.CaptureFixture[str]) -> None:
     for bad in ("0", "-1", "nan"):
-        assert "--margin must be > 0" in fails(capsys, "evaluate", "--corpus", CORPUS, "--margin", bad)
+        assert "--margin must be > 0" in fails(capsys, "evaluate", "model", "--corpus", CORPUS, "--margin", bad)
 
 
 def test_evaluate_prints_the_scores_as_json(trained: Path) -> None:
-    code, text = invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained), "--json")
+    code, text = invoke("evaluate", "model", "--corpus", str(CORPUS), "--model", str(trained), "--json")
     assert code == 0
     out = json.loads(text)
     for key in ("sentence_accuracy", "recipe_accuracy", "recipe_accuracy_gold_sentences", "coverage"):
@@ -155,13 +156,13 @@ def test_evaluate_prints_the_scores_as_json(trained: Path) -> None:
 
 
 def test_evaluate_as_text(trained: Path) -> None:
-    code, text = invoke("evaluate", "--corpus", str(CORPUS), "--model", str(trained))
+    code, text = invoke("evaluate", "model", "--corpus", str(CORPUS), "--model", str(trained))
     assert code == 0
     assert "sentence accuracy" in text
 
 
 def test_evaluate_segmentation_prints_f1() -> None:
-    code, text = invoke("evaluate", "--segmentation", "--corpus", str(CORPUS))
+    code, text = invoke("evaluate", "segmentation", "--corpus", str(CORPUS))
     assert code == 0
     assert "F1" in text
 
@@ -180,7 +181,7 @@ def test_a_missing_recipe_file_exits_2(tmp_path: Path, capsys: pytest.CaptureFix
 def test_a_missing_model_file_exits_2_naming_it(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     missing = tmp_path / "no" / "model.json"
     assert str(missing) in fails(capsys, "parse", str(BUNDLED), "--model", str(missing))
-    assert str(missing) in fails(capsys, "evaluate", "--corpus", str(CORPUS), "--model", str(missing))
+    assert str(missing) in fails(capsys, "evaluate", "model", "--corpus", str(CORPUS), "--model", str(missing))
 
 
 def test_a_broken_model_file_exits_2_naming_it(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -201,7 +202,7 @@ def test_evaluate_the_shipped_model_on_the_dev_corpus(corpus_root: Path) -> None
     dev = corpus_root / "bakebot" / "dev"
     if not dev.is_dir():
         pytest.skip(f"no dev corpus at {dev}")
-    code, text = invoke("evaluate", "--corpus", str(dev), "--json")
+    code, text = invoke("evaluate", "model", "--corpus", str(dev), "--json")
     assert code == 0
     out = json.loads(text)
     assert 0.0 <= out["sentence_accuracy"] <= 1.0
@@ -209,7 +210,7 @@ def test_evaluate_the_shipped_model_on_the_dev_corpus(corpus_root: Path) -> None
 
 
 def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
-    code, out = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--json")
+    code, out = invoke("evaluate", "folds", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--json")
     assert code == 0
     res = json.loads(out)
     assert (res["folds"], res["recipes"]) == (2, len(list(CORPUS.glob("*.json"))))
@@ -227,11 +228,11 @@ def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
     assert sum(full["errors"].values()) >= len(wrong)  # each wrong sentence got at least one thing wrong
     assert full["search_errors"] == sum(w["search_error"] for w in wrong)
     # a second run is read back from the cache, identical
-    assert invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--json") == (code, out)
+    assert invoke("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path, "--json") == (code, out)
     # the text output lists the wrong sentences and what they got wrong only when asked
-    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path)
+    code, text = invoke("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path)
     assert "wrong sentences (" not in text and "\n   gold " not in text
-    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--show", "1")
+    code, text = invoke("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path, "--show", "1")
     assert f"{wrong[0]['recipe']} #{wrong[0]['index']}: {wrong[0]['text']}" in text
     assert f"wrong sentences ({len(wrong)}) by what they got wrong: " in text
     assert f"search errors: {full['search_errors']} of the {len(wrong)} " in text
@@ -245,7 +246,7 @@ def test_evaluate_learning_curve_with_a_test_set(tmp_path: Path, capsys: pytest.
         d = json.loads((CORPUS / f"{name}.json").read_text())
         d["id"] = f"held-out-{name}"
         (test / f"held-out-{name}.json").write_text(json.dumps(d))
-    args = ("evaluate", "--learning-curve", "--corpus", CORPUS, "--test", test, "--splits", "2", "--out", tmp_path)
+    args = ("evaluate", "learning-curve", "--corpus", CORPUS, "--test", test, "--splits", "2", "--out", tmp_path)
     code, out = invoke(*args, "--json")
     assert code == 0
     res = json.loads(out)
@@ -261,18 +262,17 @@ def test_evaluate_learning_curve_with_a_test_set(tmp_path: Path, capsys: pytest.
     assert invoke(*args, "--json") == (code, out)  # read back from the cache, identical
     code, text = invoke(*args)
     assert "test recipes (" in text and f"{n:>18}" in text and "wrote" in text
-    assert "--learning-curve" in fails(capsys, "evaluate", "--test", test)
-    assert "give one" in fails(capsys, *args[:-2], "--protocol", "paper")
 
 
 def test_evaluate_folds_trains_with_the_given_regularisation(tmp_path: Path) -> None:
-    code, out = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--lexical-l2", "0", "--json")
+    folds = ("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path)
+    code, out = invoke(*folds, "--lexical-l2", "0", "--json")
     assert code == 0
     assert json.loads(out)["config"] == {"lexical_l2": 0.0}
-    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--l2", "1")
+    code, text = invoke("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path, "--l2", "1")
     assert code == 0
     assert "seed 0, full features, l2 1.0" in text
-    code, out = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--margin", "3", "--json")
+    code, out = invoke("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path, "--margin", "3", "--json")
     assert json.loads(out)["config"] == {"margin": 3.0}
     # each setting is its own cached job, never read back for another
     assert len(list((tmp_path / "cache").glob("*.json"))) == 6
@@ -285,10 +285,11 @@ def test_ablate_leaves_feature_groups_out_of_train_and_folds(tmp_path: Path) -> 
     data = json.loads(out.read_text(encoding="utf-8"))
     assert data["config"]["ablate"] == ["bigrams", "span", "words"]
     assert not any("|w=" in f or "|bi=" in f or "|span=" in f for f in data["weights"])
-    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--ablate", "span")
+    code, text = invoke("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path, "--ablate", "span")
     assert code == 0
     assert "seed 0, full features, ablate span" in text
-    code, text = invoke("evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--ablate", "span", "--json")
+    code, text = invoke("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path, "--ablate", "span",
+                        "--json")
     assert json.loads(text)["config"] == {"ablate": ["span"]}
 
 
@@ -296,7 +297,6 @@ def test_ablate_refuses_unknown_groups_and_needs_folds(tmp_path: Path, capsys: p
     err = fails(capsys, "train", "--corpus", CORPUS, "--ablate", "spam", "-o", tmp_path / "m.json")
     assert "unknown feature group 'spam'" in err and "words, bigrams" in err
     assert not (tmp_path / "m.json").exists()
-    assert "add --folds" in fails(capsys, "evaluate", "--corpus", CORPUS, "--ablate", "span")
 
 
 def test_the_paper_protocol_takes_settings_for_its_full_models(
@@ -308,7 +308,7 @@ def test_the_paper_protocol_takes_settings_for_its_full_models(
     for n in range(16):  # a 45/15 split needs more than 15 recipes
         (corpus / f"legacy-{n:02d}.json").write_text(json.dumps(legacy | {"id": f"legacy-{n:02d}"}))
     out = tmp_path / "out"
-    args = ("evaluate", "--protocol", "paper", "--splits", "1", "--corpus", corpus, "--out", out)
+    args = ("evaluate", "paper", "--splits", "1", "--corpus", corpus, "--out", out)
     code, text = invoke(*args, "--ablate", "numbers")
     assert code == 0, text
     assert "1 random 45/15 splits, seed 0, full features, ablate numbers:" in text
@@ -327,19 +327,38 @@ def test_the_paper_protocol_takes_settings_for_its_full_models(
     assert set(json.loads(text)) == {"paper", "full"}  # the issue's shape when no setting is given
     # the paper baseline is the same job with or without the settings; the full model is not
     assert len(list((out / "cache").glob("*.json"))) == 3
-    assert "--learning-curve takes none" in fails(capsys, *args, "--learning-curve", "--ablate", "numbers")
-    assert "--learning-curve takes none" in fails(capsys, *args, "--learning-curve", "--margin", "3")
     assert "unknown feature group 'spam'" in fails(capsys, *args, "--ablate", "spam")
 
 
-def test_evaluate_refuses_regularisation_it_cannot_use(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert "add --folds" in fails(capsys, "evaluate", "--corpus", CORPUS, "--l2", "1")
-    err = fails(capsys, "evaluate", "--folds", "2", "--corpus", CORPUS, "--out", tmp_path, "--lexical-l2", "-1")
+@pytest.mark.parametrize(("experiment", "option"), [
+    ("model", ("--l2", "1")), ("model", ("--ablate", "span")), ("model", ("--folds", "2")),
+    ("segmentation", ("--model", "m.json")), ("segmentation", ("--show", "1")),
+    ("learning-curve", ("--ablate", "numbers")), ("learning-curve", ("--margin", "3")),
+    ("paper", ("--test", "dev")), ("paper", ("--beam", "3")), ("folds", ("--model", "m.json")),
+    ("ids", ("--model", "m.json")), ("ids", ("--seed", "1")),
+])
+def test_each_experiment_takes_only_its_own_options(experiment: str, option: tuple[str, str]) -> None:
+    result = runner.invoke(app, ["evaluate", experiment, "--corpus", str(CORPUS), *option])
+    assert result.exit_code == 2
+    assert "No such option" in result.output and option[0] in result.output
+
+
+def test_evaluate_lists_its_experiments() -> None:
+    result = runner.invoke(app, ["evaluate", "--help"])
+    assert result.exit_code == 0
+    for experiment in ("model", "folds", "paper", "learning-curve", "segmentation", "ids"):
+        assert f" {experiment} " in result.output
+
+
+def test_evaluate_refuses_regularisation_out_of_range(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    for experiment in ("folds", "paper"):
+        assert "--margin must be > 0" in fails(capsys, "evaluate", experiment, "--corpus", CORPUS, "--margin", "0")
+    err = fails(capsys, "evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path, "--lexical-l2", "-1")
     assert "lexical_l2 must be >= 0" in err
 
 
 def test_evaluate_with_one_fold_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert "at least 2 folds" in fails(capsys, "evaluate", "--folds", "1", "--corpus", CORPUS, "--out", tmp_path)
+    assert "at least 2 folds" in fails(capsys, "evaluate", "folds", "-k", "1", "--corpus", CORPUS, "--out", tmp_path)
 
 
 @pytest.fixture(scope="module")

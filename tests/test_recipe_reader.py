@@ -115,9 +115,9 @@ def test_cli_read_error_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert err.strip() == f"bakebot: cannot read recipe {f}: the file is empty"
 
 
-def test_cli_read_ids(corpus_root: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_cli_evaluate_ids(corpus_root: Path, capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(SystemExit):
-        main(["read", "--ids", str(corpus_root / "bakebot" / "dev"), "--show", "0"])
+        main(["evaluate", "ids", "--corpus", str(corpus_root / "bakebot" / "dev"), "--show", "0"])
     out = capsys.readouterr().out
     assert "lines match the corpus" in out and "%" in out
 

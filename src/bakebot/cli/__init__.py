@@ -25,7 +25,7 @@ def _register() -> None:
     # Imported here so that each module adds its commands to ``app``.
     import importlib
 
-    for name in ("corpus", "read", "language", "run", "demo", "plan", "experiments"):
+    for name in ("corpus", "read", "language", "evaluate", "run", "demo", "plan", "experiments"):
         importlib.import_module(f"bakebot.cli.{name}").register(app)
 
 

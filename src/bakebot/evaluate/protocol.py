@@ -212,7 +212,7 @@ def cross_validate(
 ) -> dict[str, Any]:
     """``k``-fold cross-validation over recipes: mean and spread over the folds, the share
     of all sentences right (each sentence scored once, on its gold sentence boundaries), and
-    the wrong sentences of all folds with what they got wrong (as ``evaluate`` lists them).
+    the wrong sentences of all folds with what they got wrong (as ``bakebot evaluate model`` lists them).
 
     ``config`` sets :class:`Grounder` parameters (``l2``, ``lexical_l2``, ``beam_width``, ...)
     for every fold's model, to compare settings on the same folds."""
