@@ -1,10 +1,11 @@
-# BakeBot: `make demo` sets everything up and cooks the bundled recipe; `make test` runs the checks.
+# BakeBot: `make demo` sets everything up and cooks the bundled recipe; `make test` runs the checks
+# (the slow, corpus-wide tests apart: `make test-slow`).
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test check lint typecheck pytest model clean
+.PHONY: demo test test-slow check lint typecheck pytest model clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,7 +29,10 @@ typecheck: $(STAMP)
 	$(BIN)/mypy
 
 pytest: $(STAMP)
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q -m "not slow"
+
+test-slow: $(STAMP)
+	$(BIN)/pytest -q -m slow
 
 model: $(STAMP)
 	$(BIN)/bakebot train --corpus $(or $(CORPUS),../shared/corpus)/bakebot/train --features full --seed 0 -o src/bakebot/data/model.json

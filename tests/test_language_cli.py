@@ -239,6 +239,7 @@ def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
     assert "more wrong sentences" in text if len(wrong) > 1 else True
 
 
+@pytest.mark.slow  # over 20 s on this machine
 def test_evaluate_learning_curve_with_a_test_set(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     test = tmp_path / "test"
     test.mkdir()
@@ -264,6 +265,7 @@ def test_evaluate_learning_curve_with_a_test_set(tmp_path: Path, capsys: pytest.
     assert "test recipes (" in text and f"{n:>18}" in text and "wrote" in text
 
 
+@pytest.mark.slow  # over 20 s on this machine
 def test_evaluate_folds_trains_with_the_given_regularisation(tmp_path: Path) -> None:
     folds = ("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path)
     code, out = invoke(*folds, "--lexical-l2", "0", "--json")
@@ -278,6 +280,7 @@ def test_evaluate_folds_trains_with_the_given_regularisation(tmp_path: Path) -> 
     assert len(list((tmp_path / "cache").glob("*.json"))) == 6
 
 
+@pytest.mark.slow  # over 20 s on this machine
 def test_ablate_leaves_feature_groups_out_of_train_and_folds(tmp_path: Path) -> None:
     out = tmp_path / "ablated.json"
     code, text = invoke("train", "--corpus", CORPUS, "--ablate", "span,bigrams", "--ablate", "words", "-o", out)
