@@ -134,3 +134,18 @@ def test_what_is_absent_is_left_out(results: dict[str, Any]) -> None:
     assert "How the dev scores grow" not in s["3"]
     assert "| paper recovery | 0/4 (0.0%) | none finished |" in s["5"]
     assert "runs finish (the paper: 16 of 27); full recovery" in s["5"]
+
+
+def test_the_learning_curve_legend_hides_no_point(results: dict[str, Any]) -> None:
+    import matplotlib.pyplot as plt
+
+    from bakebot.evaluate.protocol import learning_curve_figure
+
+    for metric in ("sentence_accuracy_end_state", "recipe_accuracy_end_state"):
+        fig = learning_curve_figure(results["learning_curve"], metric, "title")
+        fig.canvas.draw()
+        legend = fig.legends[0].get_window_extent()
+        axes = fig.axes[0].get_window_extent()
+        assert legend.y1 <= axes.y0, "the legend sits below the axes, outside the plotted area"
+        assert {t.get_text() for t in fig.legends[0].get_texts()} >= {"paper features", "full features"}
+        plt.close(fig)

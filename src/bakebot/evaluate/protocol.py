@@ -17,7 +17,7 @@ from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -26,6 +26,9 @@ from bakebot.errors import ModelError
 from bakebot.evaluate.grounding import evaluate
 from bakebot.files import atomic_path, write_text_atomic
 from bakebot.language.model import Grounder, code_hash
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers",
            "sentence_accuracy_end_state", "recipe_accuracy_end_state")
@@ -331,13 +334,15 @@ def data_curve(
     return out
 
 
-def plot_learning_curve(curve: dict[str, Any], metric: str, path: Path, title: str) -> None:
+def learning_curve_figure(curve: dict[str, Any], metric: str, title: str) -> Figure:
+    """The learning curve's ``metric`` against the training size, one line per feature set, the
+    paper's figure dashed; the legend sits below the axes, so it hides no point."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
+    fig, ax = plt.subplots(figsize=(6, 4.4), dpi=120, layout="constrained")
     sizes = curve["sizes"]
     for fs in ("paper", "full"):
         if fs not in curve:
@@ -352,9 +357,16 @@ def plot_learning_curve(curve: dict[str, Any], metric: str, path: Path, title: s
     ax.set_ylabel(metric.replace("_", " "))
     ax.set_ylim(0, 1)
     ax.set_title(title)
-    ax.legend(loc="lower right")
     ax.grid(alpha=0.3)
-    fig.tight_layout()
+    fig.legend(loc="outside lower center", ncols=3, frameon=False)
+    return fig
+
+
+def plot_learning_curve(curve: dict[str, Any], metric: str, path: Path, title: str) -> None:
+    """:func:`learning_curve_figure` written as a PNG at ``path``, atomically."""
+    import matplotlib.pyplot as plt
+
+    fig = learning_curve_figure(curve, metric, title)
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png")
     plt.close(fig)
