@@ -121,9 +121,11 @@ def explain_cmd(
     top: Annotated[int, typer.Option(min=1, help="How many features to list.")] = 15,
     as_json: Annotated[bool, typer.Option("--json")] = False,
 ) -> None:
-    """Why the model chose a sentence's actions: the features that set them apart from the
-    gold (a labelled corpus file, from the gold start state) or from the runner-up (a recipe
-    without gold, from the state the model's actions for the sentences before it leave)."""
+    """Why the model chose a sentence's actions, feature by feature.
+
+    The features that set the chosen actions apart from the gold (a labelled corpus file, from the gold start state)
+    or from the runner-up (a recipe without gold, from the state the model's actions for the sentences before it leave).
+    """
     from bakebot.language.explain import describe, explain_sentence
     from bakebot.recipe import read_recipe
 
