@@ -149,3 +149,21 @@ def test_the_learning_curve_legend_hides_no_point(results: dict[str, Any]) -> No
         assert legend.y1 <= axes.y0, "the legend sits below the axes, outside the plotted area"
         assert {t.get_text() for t in fig.legends[0].get_texts()} >= {"paper features", "full features"}
         plt.close(fig)
+
+
+def test_only_the_cli_imports_the_evaluate_package() -> None:
+    import ast
+    from pathlib import Path
+
+    import bakebot
+
+    root = Path(bakebot.__file__).parent
+    upward = []
+    for path in root.rglob("*.py"):
+        if path.parent.name in ("cli", "evaluate"):
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            upward += [f"{path.relative_to(root)}: {n}" for n in names if n.startswith("bakebot.evaluate")]
+    assert not upward
