@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from bakebot.kitchen import Action, Kind, KitchenState, pour, run
-from bakebot.language.features import SentenceFeatures, SeqContext
+from bakebot.language.cache import SentenceCache
+from bakebot.language.features import SeqContext
 from bakebot.language.model import recipe_words
 
 INGREDIENTS = [
@@ -14,22 +15,22 @@ INGREDIENTS = [
 ]
 
 
-def sf(text: str) -> SentenceFeatures:
-    return SentenceFeatures(text, recipe_words(INGREDIENTS), "full")
+def sf(text: str) -> SentenceCache:
+    return SentenceCache.of(text, recipe_words(INGREDIENTS), "full")
 
 
 def start() -> KitchenState:
     return KitchenState.initial(i for i, _ in INGREDIENTS)
 
 
-def step(s: SentenceFeatures, state: KitchenState, action: Action) -> tuple[str, ...]:
+def step(s: SentenceCache, state: KitchenState, action: Action) -> tuple[str, ...]:
     return s.step_features(s.step_key(state, action, SeqContext()))
 
 
 def test_a_sentence_that_tells_rather_than_asks_is_declarative() -> None:
-    assert "declarative" in sf("We remove them before they get browned.").classes
-    assert "declarative" in sf("The bread can be frozen for up to 3 months.").classes
-    assert "declarative" not in sf("Remove the pan from the oven.").classes
+    assert "declarative" in sf("We remove them before they get browned.").sentence.classes
+    assert "declarative" in sf("The bread can be frozen for up to 3 months.").sentence.classes
+    assert "declarative" not in sf("Remove the pan from the oven.").sentence.classes
 
 
 def test_human_knows_how_many_named_ingredients_are_already_poured() -> None:
@@ -60,8 +61,8 @@ def test_clause_leads_become_features_of_the_first_step_of_a_kind() -> None:
     assert "human|leadcls=uncovered" in feats
 
 
-def paper(text: str) -> SentenceFeatures:
-    return SentenceFeatures(text, recipe_words(INGREDIENTS), "paper")
+def paper(text: str) -> SentenceCache:
+    return SentenceCache.of(text, recipe_words(INGREDIENTS), "paper")
 
 
 def test_paper_features_count_the_words_that_equal_an_arguments_name() -> None:

@@ -10,9 +10,9 @@ import pytest
 from bakebot.corpus import CorpusRecipe, load_corpus
 from bakebot.errors import BakebotError, ModelError
 from bakebot.kitchen import EXTENDED, PAPER_2012, Kind, KitchenState, bake, human, mix, pour, preheat, run, scrape
-from bakebot.language import Grounder, code_hash, data_hash, load_model
+from bakebot.language import Grounder, data_hash, feature_set_version, load_model
 from bakebot.language.evaluate import differences, end_state, evaluate
-from bakebot.language.features import FEATURE_GROUPS, in_groups
+from bakebot.language.features import FEATURE_GROUPS, FEATURE_SETS, FullFeatures, in_groups
 from bakebot.language.model import lenient_states, recipe_words
 from bakebot.language.protocol import folds
 
@@ -191,11 +191,12 @@ def test_the_model_file_holds_config_space_and_hashes(
     assert data["config"] == fitted.config()
     assert data["space"] == fitted.space_.name == "extended"
     assert data["data_hash"] == data_hash(recipes)
-    assert data["code_hash"] == code_hash()
+    assert data["feature_set_version"] == feature_set_version("full") == FullFeatures.version
+    assert "code_hash" not in data
     assert data["weights"]
     loaded = Grounder.load(path)
     assert loaded.training_["data_hash"] == data_hash(recipes)
-    assert loaded.training_["code_hash"] == code_hash()
+    assert loaded.training_["feature_set_version"] == FullFeatures.version
 
 
 def test_data_hash_follows_the_labels_not_the_file_order(recipes: list[CorpusRecipe]) -> None:
@@ -206,9 +207,20 @@ def test_data_hash_follows_the_labels_not_the_file_order(recipes: list[CorpusRec
     assert data_hash([relabelled, *recipes[1:]]) != data_hash(recipes)
 
 
-def test_code_hash_is_stable() -> None:
-    assert code_hash() == code_hash()
-    assert len(code_hash()) == 16
+def test_each_feature_set_has_a_version_of_its_meaning() -> None:
+    assert set(FEATURE_SETS) == {"paper", "full"}
+    for name, fs in FEATURE_SETS.items():
+        assert fs.name == name
+        assert feature_set_version(name) == fs.version >= 1
+    with pytest.raises(ModelError, match="feature_set must be one of paper, full; got 'spam'"):
+        feature_set_version("spam")
+
+
+def test_learned_attributes_are_not_constructor_arguments(fitted: Grounder) -> None:
+    with pytest.raises(TypeError):
+        Grounder(weights_={"pour|bias": 1.0})  # type: ignore[call-arg]
+    assert not Grounder().weights_ and not Grounder().training_
+    assert fitted.weights_ and fitted.training_["sentences"] > 0
 
 
 def test_loading_a_missing_model_file_names_the_path(tmp_path: Path) -> None:

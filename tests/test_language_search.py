@@ -23,9 +23,10 @@ from bakebot.kitchen import (
     scrape,
 )
 from bakebot.language import Grounder, load_model
-from bakebot.language.features import SentenceFeatures, SeqContext
+from bakebot.language.cache import ScoreCache, SentenceCache, SharedScores
+from bakebot.language.features import SeqContext
 from bakebot.language.model import recipe_words
-from bakebot.language.search import Candidate, RecipePath, ScoreCache, search_recipe, search_sentence
+from bakebot.language.search import Candidate, RecipePath, search_recipe, search_sentence
 
 INGREDIENTS = [
     ("butter", "1/2 cup butter, softened"),
@@ -50,7 +51,7 @@ def model() -> Grounder:
     return load_model()
 
 
-def features(model: Grounder, text: str) -> SentenceFeatures:
+def features(model: Grounder, text: str) -> SentenceCache:
     return model.sentence_features(text, recipe_words(INGREDIENTS))
 
 
@@ -208,7 +209,7 @@ def test_reorderings_that_tie_go_to_the_kitchen_order() -> None:
     # Presence-only features (the paper's) score "bake scrape" and "scrape bake" alike; the
     # greedy search finds bake first, as its words weigh more, but the tie goes to the order
     # in which the kitchen does them.
-    sf = SentenceFeatures("Bake for 1 hour.", recipe_words(INGREDIENTS), "paper")
+    sf = SentenceCache.of("Bake for 1 hour.", recipe_words(INGREDIENTS), "paper")
     state = run(start(), [pour("butter"), mix()], PAPER_2012)
     weights = {"bake|w=bake": 3.0, "bake(60)|w=bake": 1.0, "scrape|w=bake": 1.0}
     cands = search_sentence(sf, state, PAPER_2012, ScoreCache(sf, weights), beam=10, depth=3)
@@ -224,10 +225,10 @@ def test_cached_scores_are_the_weights_of_the_features(model: Grounder, index: i
 
     The order part's scores are shared with another sentence's cache, as in a recipe's search.
     """
-    sf = SentenceFeatures(SENTENCES[index], recipe_words(INGREDIENTS), feature_set)
-    other = SentenceFeatures(SENTENCES[index - 1], recipe_words(INGREDIENTS), feature_set)
+    sf = SentenceCache.of(SENTENCES[index], recipe_words(INGREDIENTS), feature_set)
+    other = SentenceCache.of(SENTENCES[index - 1], recipe_words(INGREDIENTS), feature_set)
     w = model.weights_
-    shared: dict[object, float] = {}
+    shared: SharedScores = {}
     cache, other_cache = ScoreCache(sf, w, shared), ScoreCache(other, w, shared)
     state, ctx, checked = gold_prefix_state(index), SeqContext(), 0
     for _ in range(4):  # a few steps deep, every offered action at each

@@ -193,14 +193,14 @@ def _load(root: Path, sub: str) -> tuple[list[CorpusRecipe], list[str]]:
 
 def _dev_scores(recipes: Sequence[CorpusRecipe]) -> dict[str, Any]:
     from bakebot.language import default_model_path, evaluate, load_model
-    from bakebot.language.model import code_hash
+    from bakebot.language.model import feature_set_version
     from bakebot.recipe import split_sentences
 
     model = load_model()
     d = evaluate(model, recipes, splitter=split_sentences).as_dict(wrong=False)
     d["model"] = default_model_path().name
-    d["model_code_hash"] = model.training_.get("code_hash")
-    d["model_is_current"] = model.training_.get("code_hash") == code_hash()
+    d["model_feature_set_version"] = model.training_.get("feature_set_version")
+    d["model_is_current"] = model.training_.get("feature_set_version") == feature_set_version(model.feature_set)
     return d
 
 
@@ -436,7 +436,7 @@ def render_markdown(res: dict[str, Any]) -> str:
         "the recipe is read sentence by sentence as labelled. The paper has no such figure: these are real "
         "published recipes, longer and more varied than the 2012 corpus."
         + ("" if dev.get("model_is_current", True) else
-           " The shipped model was trained by an older version of the language code (`make model` rebuilds it)."))
+           " The shipped model was trained with an older version of its feature set (`make model` rebuilds it)."))
     errors = dev.get("errors") or {}
     if errors:
         add("")

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from bakebot.language.evaluate import Scores, evaluate
-from bakebot.language.model import Grounder, code_hash, data_hash
+from bakebot.language.model import Grounder, data_hash, feature_set_version
 from bakebot.language.search import Candidate, RecipePath
 
 DEFAULT_MODEL = "model.json"
@@ -27,9 +27,9 @@ __all__ = [
     "Grounder",
     "RecipePath",
     "Scores",
-    "code_hash",
     "data_hash",
     "default_model_path",
     "evaluate",
+    "feature_set_version",
     "load_model",
 ]

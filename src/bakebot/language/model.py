@@ -31,9 +31,11 @@ from bakebot.errors import ModelError, PreconditionError
 from bakebot.files import write_text_atomic
 from bakebot.kitchen import EXTENDED, Action, ActionSpace, KitchenState, apply, run
 from bakebot.kitchen.state import SPACES, transition
-from bakebot.language.features import FEATURE_GROUPS, FEATURE_SETS, SentenceFeatures, SeqContext, in_groups
+from bakebot.language.analysis import SentenceAnalysis
+from bakebot.language.cache import ScoreCache, SentenceCache
+from bakebot.language.features import FEATURE_GROUPS, FeatureSet, SeqContext, feature_set, in_groups
 from bakebot.language.mentions import IngredientWords, ingredient_words
-from bakebot.language.search import Candidate, RecipePath, ScoreCache, search_recipe, search_sentence
+from bakebot.language.search import Candidate, RecipePath, search_recipe, search_sentence
 
 MODEL_FORMAT = 1
 
@@ -45,7 +47,7 @@ _LEXICAL = (*FEATURE_GROUPS["words"], *FEATURE_GROUPS["bigrams"], "|lead=")
 class Example:
     """One labelled sentence with its start state."""
 
-    sf: SentenceFeatures
+    sf: SentenceCache
     start: KitchenState
     gold: tuple[Action, ...]
     space: ActionSpace
@@ -53,7 +55,7 @@ class Example:
 
 
 def sequence_features(
-    sf: SentenceFeatures, start: KitchenState, acts: Sequence[Action], space: ActionSpace
+    sf: SentenceCache, start: KitchenState, acts: Sequence[Action], space: ActionSpace
 ) -> list[str]:
     """The features of a whole candidate sequence (the sum of its steps and its stop)."""
     out: list[str] = []
@@ -116,13 +118,13 @@ class Grounder:
     paper_negatives: bool = False
     random_state: int = 0
     ablate: tuple[str, ...] = ()
-    weights_: dict[str, float] = field(default_factory=dict, repr=False)
-    training_: dict[str, Any] = field(default_factory=dict, repr=False)
-    space_: ActionSpace = field(default=EXTENDED, repr=False)
+    # learned by fit() or read by load(), never passed to the constructor
+    weights_: dict[str, float] = field(init=False, default_factory=dict, repr=False)
+    training_: dict[str, Any] = field(init=False, default_factory=dict, repr=False)
+    space_: ActionSpace = field(init=False, default=EXTENDED, repr=False)
 
     def __post_init__(self) -> None:
-        if self.feature_set not in FEATURE_SETS:
-            raise ModelError(f"feature_set must be one of {', '.join(FEATURE_SETS)}; got {self.feature_set!r}")
+        feature_set(self.feature_set)  # raises ModelError naming the feature sets
         for name in ("beam_width", "depth", "max_depth", "recipe_beam", "rounds", "negatives"):
             if getattr(self, name) < 1:
                 raise ModelError(f"{name} must be at least 1; got {getattr(self, name)}")
@@ -147,13 +149,18 @@ class Grounder:
             "margin", "paper_negatives", "random_state")}
         return out | {"ablate": list(self.ablate)}
 
+    @property
+    def _features(self) -> type[FeatureSet]:
+        return feature_set(self.feature_set)
+
     def depth_for(self, state: KitchenState) -> int:
-        if self.feature_set == "paper":
+        if not self._features.grows_depth:
             return self.depth
         return max(self.depth, min(self.max_depth, len(state.unused) + 3))
 
-    def sentence_features(self, text: str, words: list[IngredientWords]) -> SentenceFeatures:
-        return SentenceFeatures(text, words, self.feature_set)
+    def sentence_features(self, text: str, words: list[IngredientWords]) -> SentenceCache:
+        """``text`` analysed against the recipe's ingredient ``words``, under the model's feature set."""
+        return SentenceCache(self._features(SentenceAnalysis.of(text, words)))
 
     # -- training -------------------------------------------------------------------------
 
@@ -210,7 +217,7 @@ class Grounder:
             # (the paper's features are all words: one penalty for all of them)
             names = sorted(index, key=index.__getitem__)
             lexical = np.array([any(m in n for m in _LEXICAL) for n in names])
-            scale = self.lexical_l2 if self.feature_set == "full" else 1.0
+            scale = self.lexical_l2 if self._features.lexical_penalty else 1.0
             penalty = np.where(lexical, self.l2 * scale, self.l2)
             w, loss = _optimise(X, groups, gold_rows, w, penalty)
             weights = {n: float(v) for n, v in zip(names, w, strict=True) if v != 0.0}
@@ -268,7 +275,7 @@ class Grounder:
         """Candidate action sequences for one sentence from ``state``, best first."""
         return self.search(self.sentence_features(text, recipe_words(ingredients)), state, space)
 
-    def search(self, sf: SentenceFeatures, state: KitchenState, space: ActionSpace | None = None) -> list[Candidate]:
+    def search(self, sf: SentenceCache, state: KitchenState, space: ActionSpace | None = None) -> list[Candidate]:
         """:meth:`predict_sentence` for a sentence already analysed (``sentence_features``)."""
         self._check_fitted()
         space = space or self.space_
@@ -277,7 +284,7 @@ class Grounder:
         )
 
     def score(
-        self, sf: SentenceFeatures, state: KitchenState, actions: Sequence[Action], space: ActionSpace | None = None
+        self, sf: SentenceCache, state: KitchenState, actions: Sequence[Action], space: ActionSpace | None = None
     ) -> float:
         """The model's score of one action sequence for an analysed sentence from ``state``: the
         score the search ranks it by (raises :class:`~bakebot.errors.PreconditionError` if the
@@ -310,7 +317,7 @@ class Grounder:
         return {
             "format": MODEL_FORMAT,
             "bakebot_version": __version__,
-            "code_hash": code_hash(),
+            "feature_set_version": self._features.version,
             "data_hash": data_hash,
             "config": self.config(),
             "space": self.space_.name,
@@ -352,7 +359,7 @@ class Grounder:
         model.space_ = SPACES[space]
         model.training_ = dict(data.get("training") or {}) or {"loaded": str(p)}
         model.training_["data_hash"] = data.get("data_hash")
-        model.training_["code_hash"] = data.get("code_hash")
+        model.training_["feature_set_version"] = data.get("feature_set_version")
         return model
 
 
@@ -397,21 +404,9 @@ def _optimise(
     return res.x, float(res.fun)
 
 
-@functools.lru_cache(maxsize=1)
-@functools.cache
-def code_hash() -> str:
-    """A hash of the language code: a model trained by other code is stale. Computed once per
-    process (every job key of :mod:`bakebot.language.protocol` asks for it): the hash of the
-    code as it was when first asked, which is the code running."""
-    h = hashlib.sha256()
-    here = Path(__file__).parent
-    for f in sorted(here.glob("*.py")):
-        h.update(f.name.encode())
-        h.update(f.read_bytes())
-    kitchen = here.parent / "kitchen"
-    for f in sorted(kitchen.glob("*.py")):
-        h.update(f.read_bytes())
-    return h.hexdigest()[:16]
+def feature_set_version(name: str) -> int:
+    """The version of the meaning of the feature set ``name`` (:attr:`FeatureSet.version`)."""
+    return feature_set(name).version
 
 
 def data_hash(recipes: Iterable[CorpusRecipe]) -> str:
@@ -422,4 +417,4 @@ def data_hash(recipes: Iterable[CorpusRecipe]) -> str:
     return h.hexdigest()[:16]
 
 
-__all__ = ["Example", "Grounder", "code_hash", "data_hash", "lenient_states"]
+__all__ = ["Example", "Grounder", "data_hash", "feature_set_version", "lenient_states"]

@@ -25,7 +25,7 @@ from bakebot.corpus import CorpusRecipe
 from bakebot.errors import ModelError
 from bakebot.files import atomic_path, write_text_atomic
 from bakebot.language.evaluate import evaluate
-from bakebot.language.model import Grounder, code_hash
+from bakebot.language.model import Grounder, feature_set_version
 
 METRICS = ("sentence_accuracy", "recipe_accuracy", "sentence_accuracy_no_numbers", "recipe_accuracy_no_numbers",
            "sentence_accuracy_end_state", "recipe_accuracy_end_state")
@@ -50,8 +50,10 @@ class Job:
     config: tuple[tuple[str, Any], ...] = ()  # Grounder settings other than its defaults
 
     def key(self) -> str:
-        # The code's hash is part of the key: results of other code are not reused.
-        h = hashlib.sha256(json.dumps([self.train, self.test, code_hash(), self.config]).encode()).hexdigest()[:10]
+        # What the model means is part of the key (its feature set's version, the data, the
+        # config): results of a model that meant something else are not reused.
+        version = feature_set_version(self.feature_set)
+        h = hashlib.sha256(json.dumps([self.train, self.test, version, self.config]).encode()).hexdigest()[:10]
         return f"{self.feature_set}-s{self.split}-n{self.size}-seed{self.seed}-{h}"
 
 

@@ -14,13 +14,13 @@ import heapq
 import itertools
 import math
 import operator
-from collections.abc import Callable, Hashable
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 from bakebot.kitchen import Action, ActionSpace, Kind, KitchenState, actions
 from bakebot.kitchen.state import transition
-from bakebot.language.features import SentenceFeatures, SeqContext
+from bakebot.language.cache import ScoreCache, SentenceCache, SharedScores
+from bakebot.language.features import SeqContext
 
 
 @dataclass(frozen=True, slots=True)
@@ -31,60 +31,8 @@ class Candidate:
     p: float = 0.0
 
 
-class ScoreCache:
-    """Scores of step and stop features for one sentence under fixed weights.
-
-    ``order_scores`` may be shared by the caches of one recipe's sentences under the same
-    weights: the order part of a step does not depend on the sentence.
-    """
-
-    def __init__(
-        self, sf: SentenceFeatures, weights: dict[str, float], order_scores: dict[Hashable, float] | None = None
-    ) -> None:
-        self.sf = sf
-        self.weights = weights
-        self._steps: dict[Hashable, float] = {}
-        self._static: dict[Hashable, float] = {}
-        self._order: dict[Hashable, float] = {} if order_scores is None else order_scores
-        self._detail: dict[Hashable, float] = {}
-        self._stops: dict[Hashable, float] = {}
-        self._left: dict[Hashable, float] = {}
-        self._fixed: dict[Hashable, float] = {}
-
-    def _sum(self, feats: tuple[str, ...]) -> float:
-        return sum(map(self.weights.get, feats, itertools.repeat(0.0)))
-
-    def _part(self, table: dict[Hashable, float], key: Any, features: Callable[[Any], tuple[str, ...]]) -> float:
-        """The score of one part of a step or a stop, computed once per sentence."""
-        s = table.get(key)
-        if s is None:
-            s = table[key] = self._sum(features(key))
-        return s
-
-    def step(self, state: KitchenState, action: Action, ctx: SeqContext) -> float:
-        key = self.sf.step_key(state, action, ctx)
-        if self.sf.paper:
-            return self._part(self._steps, key, self.sf.step_features)
-        static, order, detail = key
-        return (self._part(self._static, static, self.sf.static_features)
-                + self._part(self._order, order, self.sf.order_features)
-                + self._part(self._detail, detail, self.sf.detail_features))
-
-    def stop(self, state: KitchenState, ctx: SeqContext) -> float:
-        key = self.sf.stop_key(state, ctx)
-        s = self._stops.get(key)
-        if s is None:
-            if self.sf.paper:
-                s = self._sum(self.sf.stop_features_for(key))
-            else:
-                s = (self._part(self._left, key[0], self.sf.stop_left_features)
-                     + self._part(self._fixed, key[1:], self.sf.stop_fixed_features))
-            self._stops[key] = s
-        return s
-
-
 def search_sentence(
-    sf: SentenceFeatures,
+    sf: SentenceCache,
     start: KitchenState,
     space: ActionSpace,
     cache: ScoreCache,
@@ -190,7 +138,7 @@ class RecipePath:
 
 
 def search_recipe(
-    sentences: list[SentenceFeatures],
+    sentences: list[SentenceCache],
     start: KitchenState,
     space: ActionSpace,
     weights: dict[str, float],
@@ -200,8 +148,8 @@ def search_recipe(
     margin: float = math.inf,
 ) -> RecipePath:
     """The best joint sequence over a recipe's sentences."""
-    order_scores: dict[Hashable, float] = {}
-    caches = [ScoreCache(sf, weights, order_scores) for sf in sentences]
+    shared: SharedScores = {}  # the scores of the parts of a step that are the same for every sentence
+    caches = [ScoreCache(sf, weights, shared) for sf in sentences]
     paths = [RecipePath((), (), 0.0, start)]
     memo: dict[tuple[int, KitchenState], list[Candidate]] = {}
     for i, sf in enumerate(sentences):
