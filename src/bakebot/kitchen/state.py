@@ -10,11 +10,11 @@ one mixing bowl, one pan and one oven.
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable, Iterator
+from collections.abc import Callable, Collection, Iterable, Iterator
 from dataclasses import dataclass, field
 
 from bakebot.errors import PreconditionError
-from bakebot.kitchen.actions import LEGACY_KINDS, Action, Kind
+from bakebot.kitchen.actions import LEGACY_KINDS, NUMBER_KINDS, Action, Kind
 
 Number = int | float
 
@@ -109,33 +109,85 @@ class KitchenState:
         )
 
 
+# -- the rules -------------------------------------------------------------------------
+#
+# Each kind's precondition on the state is written once, in RULES: check() reads it for one
+# action, actions() for every kind at once, so the two cannot disagree. A pour's argument
+# must also be an unused ingredient: check() tests it, actions() offers exactly those.
+
+#: a kind's precondition: the broken rule in a state of a space, or ``None``
+Rule = Callable[[KitchenState, ActionSpace], str | None]
+
+
+def _always(state: KitchenState, space: ActionSpace) -> str | None:
+    return None
+
+
+def _bowl_full(state: KitchenState, space: ActionSpace) -> str | None:
+    return None if state.bowl else "the mixing bowl is empty"
+
+
+def _scrape(state: KitchenState, space: ActionSpace) -> str | None:
+    return _bowl_full(state, space) if space.scrape_needs_bowl else None
+
+
+def _oven_free(state: KitchenState, space: ActionSpace) -> str | None:
+    return None if not state.oven else "the oven is not empty"
+
+
+def _bake(state: KitchenState, space: ActionSpace) -> str | None:
+    if state.oven:
+        return "the oven is not empty"
+    if space.bake_needs_preheat and not state.preheated:
+        return "the oven was never preheated"
+    if space.bake_needs_pan and not state.pan:
+        return "the pan is empty"
+    return None
+
+
+def _grease(state: KitchenState, space: ActionSpace) -> str | None:
+    return None if not state.pan or not space.grease_needs_empty_pan else "the pan is not empty"
+
+
+#: every kind's precondition on the state, in the order :func:`actions` offers the kinds
+RULES: dict[Kind, Rule] = {
+    Kind.POUR: _always,  # and its ingredient unused: _pour()
+    Kind.MIX: _bowl_full,
+    Kind.SCRAPE: _scrape,
+    Kind.PREHEAT: _oven_free,
+    Kind.BAKE: _bake,
+    Kind.GREASE: _grease,
+    Kind.WAIT: _always,
+    Kind.HUMAN: _always,
+    # the 2012 corpus's no-ops: always allowed where the space has them, never offered by
+    # actions() (the model never searches for them; they only check that corpus's labels)
+    Kind.NOOP: _always,
+    Kind.FROST: _always,
+    Kind.MELT: _always,
+    Kind.LINE: _always,
+}
+#: the kinds actions() offers, in its order
+OFFERED = tuple(k for k in RULES if k not in LEGACY_KINDS)
+
+
+def _pour(state: KitchenState, ingredient: object) -> str | None:
+    """The broken rule of pouring ``ingredient``: it must be one of ``state.unused``."""
+    if ingredient in state.unused:
+        return None
+    if ingredient in state.ingredients or ingredient in state.bowl or ingredient in state.pan:
+        return f"{ingredient!r} was already poured"
+    return f"{ingredient!r} is not an ingredient of this recipe"
+
+
 def check(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) -> str | None:
     """The broken precondition of ``action`` in ``state``, or ``None`` when it is allowed."""
     kind = action.kind
     if not space.allows(kind):
         return f"the {space.name} action space has no {kind.value}()"
-    if kind is Kind.POUR:
-        ing = action.arg
-        if ing in state.unused:
-            return None
-        if ing in state.ingredients or ing in state.bowl or ing in state.pan:
-            return f"{ing!r} was already poured"
-        return f"{ing!r} is not an ingredient of this recipe"
-    if kind is Kind.MIX or (kind is Kind.SCRAPE and space.scrape_needs_bowl):
-        return None if state.bowl else "the mixing bowl is empty"
-    if kind is Kind.PREHEAT:
-        return None if not state.oven else "the oven is not empty"
-    if kind is Kind.BAKE:
-        if state.oven:
-            return "the oven is not empty"
-        if space.bake_needs_preheat and not state.preheated:
-            return "the oven was never preheated"
-        if space.bake_needs_pan and not state.pan:
-            return "the pan is empty"
-        return None
-    if kind is Kind.GREASE and space.grease_needs_empty_pan:
-        return None if not state.pan else "the pan is not empty"
-    return None  # wait, human and the 2012 no-ops are always allowed
+    broken = RULES[kind](state, space)
+    if broken is None and kind is Kind.POUR:
+        return _pour(state, action.arg)
+    return broken
 
 
 def apply(state: KitchenState, action: Action, space: ActionSpace = EXTENDED) -> KitchenState:
@@ -210,37 +262,20 @@ def _allowed(
     mins: tuple[int, ...],
     pourable: Collection[str] | None,
 ) -> list[Action]:
-    # The same rules as check(), decided once per state rather than once per action.
+    # RULES decided once per kind, then each allowed kind with its arguments
     kinds = space.kinds
     out: list[Action] = []
-    if Kind.POUR in kinds:
-        if pourable is None:
-            out += [Action(Kind.POUR, i) for i in state.unused]
-        else:
-            out += [Action(Kind.POUR, i) for i in state.unused if i in pourable]
-    if state.bowl and Kind.MIX in kinds:
-        out.append(_SIMPLE[Kind.MIX])
-    if Kind.SCRAPE in kinds and (state.bowl or not space.scrape_needs_bowl):
-        out.append(_SIMPLE[Kind.SCRAPE])
-    oven_free = not state.oven
-    if Kind.PREHEAT in kinds and oven_free:
-        out.append(_SIMPLE[Kind.PREHEAT])
-        out += [Action(Kind.PREHEAT, t) for t in temps]
-    if (
-        Kind.BAKE in kinds
-        and oven_free
-        and (state.preheated or not space.bake_needs_preheat)
-        and (state.pan or not space.bake_needs_pan)
-    ):
-        out.append(_SIMPLE[Kind.BAKE])
-        out += [Action(Kind.BAKE, m) for m in mins]
-    if Kind.GREASE in kinds and (not state.pan or not space.grease_needs_empty_pan):
-        out.append(_SIMPLE[Kind.GREASE])
-    if Kind.WAIT in kinds:
-        out.append(_SIMPLE[Kind.WAIT])
-        out += [Action(Kind.WAIT, m) for m in mins]
-    if Kind.HUMAN in kinds:
-        out.append(_SIMPLE[Kind.HUMAN])
+    for kind in OFFERED:
+        if kind not in kinds or RULES[kind](state, space) is not None:
+            continue
+        if kind is Kind.POUR:  # the unused ingredients: those _pour() accepts
+            out += [Action(kind, i) for i in state.unused if pourable is None or i in pourable]
+            continue
+        out.append(_SIMPLE[kind])
+        if kind is Kind.PREHEAT:
+            out += [Action(kind, t) for t in temps]
+        elif kind in NUMBER_KINDS:
+            out += [Action(kind, m) for m in mins]
     return out
 
 
