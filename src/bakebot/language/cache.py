@@ -31,7 +31,7 @@ class SentenceCache:
         self.step_parts: tuple[PartFeatures, ...] = features.step_parts()
         self.stop_parts: tuple[PartFeatures, ...] = features.stop_parts()
         self._anchors: dict[Action, Anchors] = {}
-        self._memo: dict[Hashable, Any] = {}  # the feature set's own intermediate values
+        self.memo: dict[Hashable, Any] = {}  # the feature set's own intermediate values
         self._steps: dict[Key, tuple[str, ...]] = {}
         self._stops: dict[Key, tuple[str, ...]] = {}
         self._step_parts: tuple[dict[Key, tuple[str, ...]], ...] = tuple({} for _ in self.step_parts)
@@ -56,7 +56,7 @@ class SentenceCache:
         return got
 
     def step_key(self, state: KitchenState, action: Action, ctx: SeqContext) -> Key:
-        return self.features.step_key(state, action, ctx, self.anchors(action), self._memo)
+        return self.features.step_key(state, action, ctx, self.anchors(action), self.memo)
 
     def step_part(self, n: int, key: Key) -> tuple[str, ...]:
         table = self._step_parts[n]
@@ -114,17 +114,22 @@ class ScoreCache:
         )
         self._stop_tables: tuple[dict[Hashable, float], ...] = tuple({} for _ in sentence.stop_parts)
         self._stops: dict[Hashable, float] = {}
+        # bound once: a step is scored for every action the search considers
+        self._step_key = fs.step_key
+        self._anchors = sentence.anchors
+        self._memo = sentence.memo
+        self._steps = tuple(zip(self._step_tables, range(len(self._step_tables)), strict=True))
 
     def _sum(self, feats: tuple[str, ...]) -> float:
         return sum(map(self.weights.get, feats, itertools.repeat(0.0)))
 
     def step(self, state: KitchenState, action: Action, ctx: SeqContext) -> float:
-        sc = self.sentence
+        key = self._step_key(state, action, ctx, self._anchors(action), self._memo)
         total = 0.0
-        for n, (table, part) in enumerate(zip(self._step_tables, sc.step_key(state, action, ctx), strict=True)):
+        for (table, n), part in zip(self._steps, key):  # noqa: B905  (one key part per table)
             s = table.get(part)
             if s is None:
-                s = table[part] = self._sum(sc.step_part(n, part))
+                s = table[part] = self._sum(self.sentence.step_part(n, part))
             total += s
         return total
 
