@@ -42,7 +42,7 @@ def _predictions(model: Grounder, recipes: list[CorpusRecipe]) -> dict[str, Any]
     for r in recipes:
         ings = [(i.id, i.text) for i in r.ingredients]
         path = model.predict([s.text for s in r.sentences], ings, r.space)
-        sentences = []
+        sentences: list[list[list[Any]] | None] = []
         for s, (start, ok) in zip(r.sentences, r.start_states(strict=False)[:-1], strict=True):
             if not ok:
                 sentences.append(None)
