@@ -112,14 +112,14 @@ def _load(root: Path, sub: str) -> tuple[list[CorpusRecipe], list[str]]:
 def _dev_scores(recipes: Sequence[CorpusRecipe]) -> dict[str, Any]:
     from bakebot.evaluate.grounding import evaluate
     from bakebot.language import default_model_path, load_model
-    from bakebot.language.model import code_hash
+    from bakebot.language.model import feature_set_version
     from bakebot.recipe import split_sentences
 
     model = load_model()
     d = evaluate(model, recipes, splitter=split_sentences).as_dict(wrong=False)
     d["model"] = default_model_path().name
-    d["model_code_hash"] = model.training_.get("code_hash")
-    d["model_is_current"] = model.training_.get("code_hash") == code_hash()
+    d["model_feature_set_version"] = model.training_.get("feature_set_version")
+    d["model_is_current"] = model.training_.get("feature_set_version") == feature_set_version(model.feature_set)
     return d
 
 

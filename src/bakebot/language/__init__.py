@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from bakebot.language.model import Grounder, code_hash, data_hash
+from bakebot.language.model import Grounder, data_hash, feature_set_version
 from bakebot.language.search import Candidate, RecipePath
 
 DEFAULT_MODEL = "model.json"
@@ -25,8 +25,8 @@ __all__ = [
     "Candidate",
     "Grounder",
     "RecipePath",
-    "code_hash",
     "data_hash",
     "default_model_path",
+    "feature_set_version",
     "load_model",
 ]
