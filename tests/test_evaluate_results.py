@@ -96,7 +96,7 @@ def test_every_figure_sits_in_its_section(results: dict[str, Any]) -> None:
            "with 45." in s["2"]
     # 3: the dev scores, what the wrong sentences got wrong, the data curve and its slope
     assert "| 75.3% | 11.1% | 22.2% | 81.2% | 84.6% |" in s["3"]
-    assert "The shipped model was trained by an older version" in s["3"]
+    assert "The shipped model was trained with an older version of its feature set" in s["3"]
     assert "What the 22 wrong sentences got wrong" in s["3"]
     assert "| human() missed | order |\n|---|---|\n| 9 | 3 |" in s["3"]
     assert "| training recipes | 5 | 10 | 20 |" in s["3"] and "| dev sentence accuracy | 30.0% ± 1.0% |" in s["3"]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from bakebot.execute.trials import TrialSummary
+from bakebot.evaluate.trials import TrialSummary
 
 from bakebot.data import demo_recipe
 from bakebot.execute.events import Event, EventKind
