@@ -5,9 +5,9 @@ from __future__ import annotations
 import json
 
 import pytest
-from bakebot.evaluate.trials import TrialSummary
 
 from bakebot.data import demo_recipe
+from bakebot.evaluate.trials import TrialSummary
 from bakebot.execute.events import Event, EventKind
 from bakebot.execute.report import StepOutcome, StepRecord
 from bakebot.kitchen import ActionPlan
