@@ -1,4 +1,4 @@
-"""``bakebot corpus check|stats`` and ``bakebot demo``, on the fixtures and on the shared corpora."""
+"""``bakebot corpus check|stats`` and ``bakebot trace``, on the fixtures and on the shared corpora."""
 
 from __future__ import annotations
 
@@ -86,8 +86,8 @@ def test_stats_json() -> None:
     assert (data["recipes"], data["sentences"], data["unsupported"], data["unreadable"]) == (1, 7, 1, [])
 
 
-def test_demo_runs() -> None:
-    code, lines = invoke("demo")
+def test_trace_runs() -> None:
+    code, lines = invoke("trace")
     assert code == 0
     assert lines[0].startswith("Afghan Biscuits: ")
     assert "preheat(350) bake(15)" in "\n".join(lines)

@@ -438,6 +438,6 @@ def load_recipe_text_sentence(path: Path, n: int) -> str:
 def test_explains_summary_is_one_line_of_the_command_list() -> None:
     result = CliRunner().invoke(app, ["--help"], env={"COLUMNS": "80"})
     lines = result.output.splitlines()
-    row = next(n for n, line in enumerate(lines) if line.startswith("│ explain "))
+    row = next(n for n, line in enumerate(lines) if line.startswith("  explain "))
     assert "Why the model chose a sentence's actions, feature by feature." in lines[row]
-    assert not lines[row + 1].startswith("│    "), "the next row is another command's"
+    assert not lines[row + 1].startswith("    "), "the next row is another command's"

@@ -18,6 +18,8 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    # plain help, as a command-line user expects it: no boxes, and no type shown for a flag
+    rich_markup_mode=None,
 )
 
 
@@ -25,7 +27,7 @@ def _register() -> None:
     # Imported here so that each module adds its commands to ``app``.
     import importlib
 
-    for name in ("corpus", "read", "language", "evaluate", "run", "demo", "plan", "experiments"):
+    for name in ("corpus", "read", "language", "evaluate", "run", "trace", "plan", "experiments"):
         importlib.import_module(f"bakebot.cli.{name}").register(app)
 
 

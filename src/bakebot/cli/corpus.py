@@ -21,7 +21,7 @@ def register(app: typer.Typer) -> None:
 Paths = Annotated[list[Path], typer.Argument(help="Corpus files or folders (searched recursively for *.json).")]
 
 
-@corpus_app.command("check")
+@corpus_app.command("check", short_help="Validate every file by simulating its gold actions.")
 def check_cmd(paths: Paths) -> None:
     """Validate every file by simulating its gold actions; one line per invalid file."""
     valid = invalid = 0
@@ -36,8 +36,10 @@ def check_cmd(paths: Paths) -> None:
     raise typer.Exit(1 if invalid else 0)
 
 
-@corpus_app.command("stats")
-def stats_cmd(paths: Paths, as_json: Annotated[bool, typer.Option("--json")] = False) -> None:
+@corpus_app.command("stats", short_help="Recipes, sentences, actions by kind, coverage.")
+def stats_cmd(
+    paths: Paths, as_json: Annotated[bool, typer.Option("--json", help="Print the counts as JSON.")] = False
+) -> None:
     """Counts: recipes, sentences, actions by kind, coverage (what the robot does alone)."""
     recipes, errors = [], []
     for f in _files(paths):

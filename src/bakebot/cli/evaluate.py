@@ -35,7 +35,7 @@ evaluate_app = typer.Typer(
 
 
 def register(app: typer.Typer) -> None:
-    app.add_typer(evaluate_app, name="evaluate")
+    app.add_typer(evaluate_app, name="evaluate", short_help="Score the model, its protocols, splitting and ids.")
 
 
 ModelFile = Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")]
@@ -68,7 +68,7 @@ def _positive_margin(margin: float) -> float:
     return margin
 
 
-@evaluate_app.command("model")
+@evaluate_app.command("model", short_help="Score a trained model on a labelled corpus.")
 def model_cmd(
     corpus: Corpus = None,
     model: ModelFile = None,
@@ -108,7 +108,7 @@ def model_cmd(
     _show_errors(d["sentences_wrong"], d["errors"], d["search_errors"])
 
 
-@evaluate_app.command("folds")
+@evaluate_app.command("folds", short_help="K-fold cross-validation of full-features models.")
 def folds_cmd(
     corpus: Corpus = None,
     folds: Annotated[int, typer.Option("--folds", "-k", help="Number of folds.")] = 4,
@@ -150,7 +150,7 @@ def folds_cmd(
         _show_errors(len(f["wrong"]), f["errors"], f["search_errors"])
 
 
-@evaluate_app.command("paper")
+@evaluate_app.command("paper", short_help="The paper's protocol: repeated 45/15 splits.")
 def paper_cmd(
     corpus: Corpus = None,
     splits: Annotated[int, typer.Option(min=1, help="Number of random 45/15 splits.")] = 20,
@@ -184,7 +184,7 @@ def paper_cmd(
         typer.echo(f"search errors, all {splits} splits: {errors}")
 
 
-@evaluate_app.command("learning-curve")
+@evaluate_app.command("learning-curve", short_help="Scores against the number of training recipes.")
 def learning_curve_cmd(
     corpus: Corpus = None,
     test: Annotated[
@@ -222,7 +222,7 @@ def learning_curve_cmd(
         typer.echo(f"wrote {out}/learning_curve.json and the two PNGs beside it")
 
 
-@evaluate_app.command("segmentation")
+@evaluate_app.command("segmentation", short_help="Score sentence splitting against gold sentences.")
 def segmentation_cmd(corpus: Corpus = None, as_json: Json = False) -> None:
     """Score sentence splitting against the gold sentences of a corpus (default: corpus/bakebot/dev)."""
     from bakebot.evaluate.segmentation import evaluate_segmentation
@@ -236,7 +236,7 @@ def segmentation_cmd(corpus: Corpus = None, as_json: Json = False) -> None:
     )
 
 
-@evaluate_app.command("ids")
+@evaluate_app.command("ids", short_help="Score ingredient ids against the corpus's ids.")
 def ids_cmd(
     corpus: Annotated[
         list[Path] | None, typer.Option("--corpus", help="Corpus files or folders (searched for *.json).")

@@ -12,7 +12,7 @@ DEFAULT_CACHE = Path("out/experiments-cache")
 
 
 def register(app: typer.Typer) -> None:
-    app.command("experiments")(experiments_cmd)
+    app.command("experiments", short_help="Rerun the paper's experiments; write RESULTS.md.")(experiments_cmd)
 
 
 def experiments_cmd(

@@ -19,10 +19,10 @@ LOW_P = 0.5
 
 
 def register(app: typer.Typer) -> None:
-    app.command("train")(train_cmd)
-    app.command("parse")(parse_cmd)
+    app.command("train", short_help="Train the grounding model on labelled corpora.")(train_cmd)
+    app.command("parse", short_help="Each sentence's kitchen actions, with the model's p.")(parse_cmd)
     app.command("explain")(explain_cmd)
-    app.command("bench")(bench_cmd)
+    app.command("bench", short_help="Parse, training and planner timings on this machine.")(bench_cmd)
 
 
 def _load(dirs: list[Path]) -> list[CorpusRecipe]:
@@ -87,7 +87,7 @@ def train_cmd(
 def parse_cmd(
     recipe: Annotated[Path, typer.Argument(help="A recipe: text, saved web page or corpus file.")],
     model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
-    as_json: Annotated[bool, typer.Option("--json")] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the sentences and their actions as JSON.")] = False,
 ) -> None:
     """Infer each sentence's kitchen actions, with the model's probability for them."""
     from bakebot.pipeline import infer_action_plan
@@ -119,7 +119,7 @@ def explain_cmd(
     sentence: Annotated[int, typer.Option("--sentence", "-s", help="The sentence's number, from 1.")],
     model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
     top: Annotated[int, typer.Option(min=1, help="How many features to list.")] = 15,
-    as_json: Annotated[bool, typer.Option("--json")] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print every feature that tells them apart as JSON.")] = False,
 ) -> None:
     """Why the model chose a sentence's actions, feature by feature.
 
@@ -141,7 +141,7 @@ def bench_cmd(
     corpus: Corpus = None,
     model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
     repeat: Annotated[int, typer.Option(help="Times each recipe is parsed; the best time counts.")] = 3,
-    as_json: Annotated[bool, typer.Option("--json")] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the timings as JSON.")] = False,
 ) -> None:
     """Parse time per recipe, training time, and how parse time grows with sentences and ingredients."""
     from bakebot.evaluate.parse_bench import bench

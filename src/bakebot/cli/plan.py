@@ -15,7 +15,7 @@ from bakebot.plan.render import draw_png, to_dot
 
 
 def register(app: typer.Typer) -> None:
-    app.command("plan")(plan_cmd)
+    app.command("plan", short_help="Assemble, check and motion-plan a recipe's baking plan.")(plan_cmd)
 
 
 def plan_cmd(

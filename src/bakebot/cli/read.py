@@ -12,17 +12,17 @@ from bakebot.recipe import Recipe, read_recipe
 
 
 def register(app: typer.Typer) -> None:
-    app.command("read")(read_cmd)
+    app.command("read", short_help="What was read from one recipe file.")(read_cmd)
 
 
 def read_cmd(
-    paths: Annotated[list[Path], typer.Argument(help="A recipe file (text, saved web page or corpus JSON).")],
+    path: Annotated[Path, typer.Argument(help="One recipe file (text, saved web page or corpus JSON).")],
     as_json: Annotated[bool, typer.Option("--json", help="Print the recipe as JSON.")] = False,
 ) -> None:
-    """Print what was read from a recipe: title, the kitchen ingredients and the numbered sentences."""
-    if len(paths) != 1:
-        raise typer.BadParameter("give one recipe file (`bakebot evaluate ids` scores a corpus's ingredient ids)")
-    recipe = read_recipe(paths[0])
+    """Print what was read from one recipe file: title, the kitchen ingredients and the numbered sentences.
+
+    To score the ingredient ids of a whole corpus, use `bakebot evaluate ids`."""
+    recipe = read_recipe(path)
     if as_json:
         typer.echo(json.dumps(recipe_json(recipe), indent=2, ensure_ascii=False))
         return

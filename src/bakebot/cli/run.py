@@ -32,8 +32,8 @@ EXIT_TERMINATED = 128 + signal.SIGTERM
 
 
 def register(app: typer.Typer) -> None:
-    app.command("run")(run_cmd)
-    app.command("trials")(trials_cmd)
+    app.command("run", short_help="Cook a recipe on the simulated robot.")(run_cmd)
+    app.command("trials", short_help="Cook a recipe many times; compare with the paper's 27 runs.")(trials_cmd)
 
 
 class LiveProgress(Observer):

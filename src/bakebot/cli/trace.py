@@ -1,4 +1,4 @@
-"""``bakebot demo``: the most complete job on the bundled Afghan Biscuits."""
+"""``bakebot trace``: the bundled Afghan Biscuits through the kitchen model, state by state (no model, no robot)."""
 
 from __future__ import annotations
 
@@ -10,11 +10,13 @@ from bakebot.kitchen import apply, format_actions
 
 
 def register(app: typer.Typer) -> None:
-    app.command("demo")(demo_cmd)
+    app.command("trace", short_help="The bundled recipe through the kitchen model, step by step.")(trace_cmd)
 
 
-def demo_cmd() -> None:
-    """Run the bundled Afghan Biscuits through the kitchen model, sentence by sentence."""
+def trace_cmd() -> None:
+    """Trace the bundled Afghan Biscuits through the kitchen model: each sentence's gold actions, the state after.
+
+    A look at the kitchen state-action space alone; `make demo` cooks the same recipe on the robot."""
     recipe = load_recipe(demo_recipe(ext="json"))
     validate(recipe)
     state = recipe.initial_state()
