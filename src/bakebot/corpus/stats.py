@@ -5,11 +5,8 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 
-from bakebot.corpus.loader import BAKEBOT_2012, CorpusRecipe
-from bakebot.kitchen import Kind
-
-#: what the paper counted as unsupported in the 2012 corpus
-UNSUPPORTED_2012 = frozenset({Kind.NOOP, Kind.GREASE})
+from bakebot.corpus.coverage import coverage, own_count
+from bakebot.corpus.loader import CorpusRecipe
 
 
 @dataclass
@@ -41,11 +38,9 @@ class CorpusStats:
 
 
 def is_unsupported(recipe: CorpusRecipe, index: int) -> bool:
-    """Whether gold sentence ``index`` needs the human (2012: the paper's noop or grease)."""
-    kinds = {a.kind for a in recipe.sentences[index].actions or ()}
-    if recipe.language == BAKEBOT_2012:
-        return bool(kinds & UNSUPPORTED_2012)
-    return Kind.HUMAN in kinds
+    """Whether gold sentence ``index`` needs the human, as its file's language counts it
+    (:func:`~bakebot.corpus.coverage.own_count`: 2012, the paper's noop or grease; ours, ``human()``)."""
+    return coverage([recipe.sentences[index].actions or ()], own_count(recipe)).unsupported > 0
 
 
 def corpus_stats(recipes: list[CorpusRecipe]) -> CorpusStats:

@@ -1,98 +1,29 @@
-"""Coverage: the share of sentences whose actions the robot does alone (paper 5.3).
+"""Coverage of the corpora under each capability profile (paper 5.3), for ``bakebot experiments``.
 
-:func:`coverage` is the one definition; what differs between its uses is only which kinds
-of action the robot does alone:
-
-- :func:`by_profile`: a capability profile's primitives (``human()`` never), on the gold;
-- :func:`paper_count`: the paper's own count on the 2012 corpus (``noop`` and ``grease`` unsupported);
-- :func:`not_human`: everything but ``human()``, as the model's scores count it on gold and
-  predicted actions (:mod:`bakebot.evaluate.grounding`).
-
-A sentence without actions counts as done alone.
+The one definition of coverage, and the rules of what the robot does alone, are in
+:mod:`bakebot.corpus.coverage`; this module counts the corpora with them.
 """
 
 from __future__ import annotations
 
-from collections import Counter
-from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from bakebot.corpus import CorpusRecipe
-from bakebot.corpus.stats import UNSUPPORTED_2012
-from bakebot.kitchen import Action, Kind
-
-#: whether the robot does an action of a kind alone
-DoneAlone = Callable[[Kind], bool]
+from bakebot.corpus.coverage import (
+    Coverage,
+    DoneAlone,
+    by_profile,
+    coverage,
+    gold_sentences,
+    not_human,
+    own_count,
+    paper_count,
+)
 
 #: the corpora whose coverage ``bakebot experiments`` counts, as folders under the corpus root
 COVERAGE_CORPORA = ("bakebot-2012", "bakebot/train", "bakebot/dev")
 PROFILES = ("paper", "extended")
-
-
-def not_human(kind: Kind) -> bool:
-    """Everything but ``human()``."""
-    return kind is not Kind.HUMAN
-
-
-def paper_count(kind: Kind) -> bool:
-    """The paper's count on the 2012 corpus: a sentence with ``noop`` or ``grease`` is unsupported."""
-    return kind not in UNSUPPORTED_2012
-
-
-def by_profile(primitives: frozenset[str]) -> DoneAlone:
-    """The robot with ``primitives`` does an action of their kinds alone (``human()`` never)."""
-    return lambda kind: kind is not Kind.HUMAN and kind.value in primitives
-
-
-@dataclass(frozen=True, slots=True)
-class Coverage:
-    """How many sentences the robot does alone, and the kinds of action the rest lack."""
-
-    sentences: int
-    alone: int
-    empty_sentences: int
-    #: unsupported sentences by each kind the robot lacks (a sentence lacking two kinds counts under both)
-    unsupported_kinds: tuple[tuple[str, int], ...]
-
-    @property
-    def unsupported(self) -> int:
-        return self.sentences - self.alone
-
-    @property
-    def share(self) -> float:
-        return self.alone / self.sentences if self.sentences else 0.0
-
-    def as_dict(self, empty: bool = True) -> dict[str, Any]:
-        out: dict[str, Any] = {
-            "sentences": self.sentences,
-            "alone": self.alone,
-            "unsupported": self.unsupported,
-            "coverage": round(self.share, 4),
-            "empty_sentences": self.empty_sentences,
-            "unsupported_kinds": dict(self.unsupported_kinds),
-        }
-        if not empty:
-            del out["empty_sentences"]
-        return out
-
-
-def coverage(sentences: Iterable[Sequence[Action]], done_alone: DoneAlone) -> Coverage:
-    """The coverage of ``sentences`` (each its actions) by a robot that does the kinds ``done_alone`` accepts."""
-    n = alone = empty = 0
-    kinds: Counter[str] = Counter()
-    for actions in sentences:
-        n += 1
-        empty += not actions
-        missing = {a.kind.value for a in actions if not done_alone(a.kind)}
-        alone += not missing
-        kinds.update(missing)
-    return Coverage(n, alone, empty, tuple(kinds.most_common()))
-
-
-def gold_sentences(recipes: Iterable[CorpusRecipe]) -> list[Sequence[Action]]:
-    """The gold actions of every sentence of the labelled ``recipes``, in order."""
-    return [s.actions or () for r in recipes if r.labelled for s in r.sentences]
 
 
 def coverage_by_corpus(
@@ -109,3 +40,18 @@ def coverage_by_corpus(
         if name == "bakebot-2012":
             out[name]["paper_definition"] = coverage(gold, paper_count).as_dict(empty=False)
     return out
+
+
+__all__ = [
+    "COVERAGE_CORPORA",
+    "PROFILES",
+    "Coverage",
+    "DoneAlone",
+    "by_profile",
+    "coverage",
+    "coverage_by_corpus",
+    "gold_sentences",
+    "not_human",
+    "own_count",
+    "paper_count",
+]
