@@ -31,15 +31,22 @@ def save(run_dir: str | Path, data: dict[str, Any]) -> Path:
     return path
 
 
-def load(run_dir: str | Path) -> dict[str, Any]:
-    """The checkpoint of ``run_dir``; raises :class:`BakebotError` naming the problem."""
-    path = Path(run_dir) / CHECKPOINT
+def read_versioned(path: Path, version: int, what: str, missing: str) -> dict[str, Any]:
+    """The JSON object of a run folder's file ``path`` (``what`` it holds), which must say ``version``;
+    raises :class:`BakebotError` naming the file and the problem (``missing`` when there is no file)."""
     if not path.is_file():
-        raise BakebotError(f"{run_dir}: no {CHECKPOINT}; expected the folder of an interrupted run")
+        raise BakebotError(f"{path.parent}: no {path.name}; {missing}")
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError) as e:
-        raise BakebotError(f"{path}: cannot read the checkpoint: {e}") from None
-    if data.get("version") != VERSION:
-        raise BakebotError(f"{path}: checkpoint version {data.get('version')!r}; expected {VERSION}")
-    return dict(data)
+        raise BakebotError(f"{path}: cannot read the {what}: {e}") from None
+    if not isinstance(data, dict) or data.get("version") != version:
+        found = data.get("version") if isinstance(data, dict) else type(data).__name__
+        raise BakebotError(f"{path}: {what} version {found!r}; expected {version}")
+    return data
+
+
+def load(run_dir: str | Path) -> dict[str, Any]:
+    """The checkpoint of ``run_dir``; raises :class:`BakebotError` naming the problem."""
+    missing = "expected the folder of an interrupted run"
+    return read_versioned(Path(run_dir) / CHECKPOINT, VERSION, "checkpoint", missing)

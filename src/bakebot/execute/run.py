@@ -18,7 +18,6 @@ A run owns its folder: a second run on it while the first runs is refused (an
 from __future__ import annotations
 
 import fcntl
-import json
 import os
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass
@@ -227,14 +226,10 @@ def start(
 def read_run(run_dir: str | Path) -> tuple[RunOptions, ActionPlan]:
     """The options and the ActionPlan a run was started with (``run.json`` of its folder)."""
     path = Path(run_dir) / RUN_FILE
-    if not path.is_file():
-        raise BakebotError(f"{run_dir}: no {RUN_FILE}; expected the folder of a run started with --out")
+    data = checkpoint.read_versioned(path, RUN_FILE_VERSION, "run", "expected the folder of a run started with --out")
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-        if data.get("version") != RUN_FILE_VERSION:
-            raise ValueError(f"version {data.get('version')!r}; expected {RUN_FILE_VERSION}")
         return RunOptions(**data["options"]), from_data(ActionPlan, data["action_plan"])
-    except (OSError, ValueError, TypeError, KeyError, AttributeError) as e:
+    except (ValueError, TypeError, KeyError, AttributeError) as e:
         raise ConfigError(f"{path}: cannot read the run: {e}") from None
 
 
