@@ -270,7 +270,7 @@ def trials_cmd(
         data = {k: v.to_json() for k, v in summaries.items()} if compare_all else summaries[recovery].to_json()
         sys.stdout.write(json.dumps(data, indent=1, sort_keys=True) + "\n")
         return
-    c = Console()
+    c = Console(soft_wrap=True)  # a summary line is one line, whatever the width
     if compare_all:
         table = Table(title=f"{n} runs per recovery policy, faults={faults}, seeds {seed}..{seed + n - 1}")
         for col in ("recovery", "finished", "share", "mean min", "sd min", "partner steps"):
