@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 from types import FrameType
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
@@ -22,10 +22,16 @@ from bakebot.execute.report import RunReport, StepOutcome, StopReason
 from bakebot.execute.run import REPORT, Run, RunOptions, resume, start
 from bakebot.execute.timeline import TIMELINE, Timeline
 from bakebot.kitchen import ActionPlan, format_actions
-from bakebot.plan import BakingPlan, Partner, PartnerAnswer
+from bakebot.plan import AutoPartner, BakingPlan, Partner, PartnerAnswer, TerminalPartner
 from bakebot.robot.world import World
 
+if TYPE_CHECKING:
+    from bakebot.language import Grounder
+
 LOW_P = 0.5  # sentences the model is less sure of are marked
+#: sentences asked about before cooking when neither --questions nor --ask-below is given: a
+#: few questions are worth a dish, more than a handful a cook stops reading
+QUESTIONS = 3
 #: exit statuses of a run cut off by Ctrl-C (SIGINT) and by SIGTERM: 128 + the signal's number
 EXIT_INTERRUPTED = 128 + signal.SIGINT
 EXIT_TERMINATED = 128 + signal.SIGTERM
@@ -95,9 +101,7 @@ class PausingPartner:
             self.live.progress.start()
 
 
-def _partner(name: str, as_json: bool) -> Partner:
-    from bakebot.plan import AutoPartner, TerminalPartner
-
+def _partner(name: str, as_json: bool) -> AutoPartner | TerminalPartner:
     if name == "auto":
         return AutoPartner()
     if name == "terminal":
@@ -105,12 +109,30 @@ def _partner(name: str, as_json: bool) -> Partner:
     raise BakebotError(f"unknown partner {name!r}; expected terminal or auto")
 
 
-def _action_plan(recipe: str, gold: bool, model: Path | None) -> ActionPlan:
+def _action_plan(recipe: str, gold: bool, model: Path | Grounder | None) -> ActionPlan:
     from bakebot.pipeline import action_plan
 
     if not Path(recipe).is_file():
         raise BakebotError(f"no recipe file {recipe}; expected a recipe (.json, .txt or a saved page)")
     return action_plan(recipe, model=model, gold=gold)
+
+
+def _confirmed(
+    action_plan: ActionPlan, grounder: Grounder, partner: AutoPartner | TerminalPartner, questions: int | None,
+    ask_below: float | None, console: Console,
+) -> ActionPlan:
+    """The ActionPlan after asking the partner about the sentences the model is least sure of."""
+    from bakebot.language.confirm import ask
+
+    if questions is None and ask_below is None:
+        questions = QUESTIONS
+    if questions == 0:
+        return action_plan
+    confirmation = ask(grounder, action_plan, partner, questions, ask_below)
+    for a in confirmation.asked:
+        console.print(f"step {a.step} (p {a.p:.2f}): {a.outcome}, {format_actions(a.actions)}",
+                      markup=False, highlight=False)
+    return confirmation.plan
 
 
 def _show_kitchen(console: Console, action_plan: ActionPlan, plan: BakingPlan) -> None:
@@ -166,32 +188,51 @@ def run_cmd(
     gold: bool = typer.Option(False, "--gold", help="use the recipe's gold actions instead of the language model"),
     model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
     pace: float = typer.Option(0.0, help="real seconds to pause after each motion primitive (for watching)"),
+    questions: Annotated[
+        int | None,
+        typer.Option(min=0, help=f"before cooking, ask the partner about at most N sentences, the least sure first; "
+                     f"0 never asks [default {QUESTIONS}; no limit with --ask-below]", metavar="N"),
+    ] = None,
+    ask_below: Annotated[
+        float | None,
+        typer.Option(min=0.0, max=1.0, help="before cooking, ask about every sentence the model gives a p below P",
+                     metavar="P"),
+    ] = None,
 ) -> None:
     """Cook RECIPE on the simulated robot; exit 0 when the dish is done, 1 when the run stopped."""
     err = Console(stderr=True)
+    the_partner = None
     try:
         if resume_dir is not None:
-            run = resume(resume_dir)
+            run = resume(resume_dir)  # the saved ActionPlan, as the partner confirmed it: nothing is asked again
         else:
             if not recipe:
                 raise BakebotError("expected a RECIPE file, or --resume RUN_DIR")
             options = RunOptions(profile=profile, faults=faults, recovery=recovery, seed=seed,
                                  recipe=str(Path(recipe).resolve()), gold=gold, partner=partner or "terminal")
-            action_plan = _action_plan(recipe, gold, model)
+            the_partner = _partner(options.partner, as_json)
+            from bakebot.language import load_model
+
+            grounder = None if gold else load_model(model)
+            action_plan = _action_plan(recipe, gold, grounder)
+            if grounder is not None:
+                action_plan = _confirmed(action_plan, grounder, the_partner, questions, ask_below,
+                                         Console(stderr=as_json))
             run = start(action_plan, options, out if out is not None else Path("runs") / f"{Path(recipe).stem}-{seed}",
                         force=force)
     except BakebotError as e:
         err.print(f"bakebot: {e}", markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(2) from None
     with run:
-        _cook(run, partner, as_json, pace, err)
+        _cook(run, partner, as_json, pace, err, the_partner)
 
 
-def _cook(run: Run, partner: str | None, as_json: bool, pace: float, err: Console) -> None:
+def _cook(run: Run, partner: str | None, as_json: bool, pace: float, err: Console,
+          built: Partner | None = None) -> None:
     run_dir = run.run_dir
     assert run_dir is not None
     try:
-        the_partner = _partner(partner or run.options.partner, as_json)
+        the_partner = built if built is not None else _partner(partner or run.options.partner, as_json)
     except BakebotError as e:
         err.print(f"bakebot: {e}", markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(2) from None

@@ -299,14 +299,23 @@ class Grounder:
         return sum(map(self.weights_.get, features, itertools.repeat(0.0)))
 
     def predict(
-        self, sentences: Sequence[str], ingredients: Sequence[tuple[str, str]], space: ActionSpace | None = None
+        self,
+        sentences: Sequence[str],
+        ingredients: Sequence[tuple[str, str]],
+        space: ActionSpace | None = None,
+        start: KitchenState | None = None,
     ) -> RecipePath:
-        """The best action sequence for a whole recipe, jointly over its sentences."""
+        """The best action sequence for a whole recipe, jointly over its sentences.
+
+        ``start`` is the kitchen before the first sentence (default: every ingredient on the
+        table); given, the sentences are a recipe's rest, searched from a state reached by the
+        ones before (a reading the partner corrected: :mod:`bakebot.language.confirm`)."""
         self._check_fitted()
         space = space or self.space_
         words = recipe_words(ingredients)
         sfs = [self.sentence_features(t, words) for t in sentences]
-        start = KitchenState.initial(i for i, _ in ingredients)
+        if start is None:
+            start = KitchenState.initial(i for i, _ in ingredients)
         return search_recipe(
             sfs, start, space, self.weights_, self.beam_width, self.depth_for, self.recipe_beam, self.margin
         )

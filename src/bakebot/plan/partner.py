@@ -4,6 +4,11 @@
 ``espeak-ng`` into a WAV file (played with ``aplay`` or ``paplay`` when one exists) and
 reads the answer from an input stream; :class:`ScriptedPartner` answers from a list;
 :class:`AutoPartner` always confirms.
+
+Before cooking, the robot may also ask how to read a sentence (a question with numbered
+choices, :mod:`bakebot.language.confirm`): every partner's :meth:`answer` gives the line
+the person answered, or None when no answer can come. The partner only puts the question
+and reads the line; what the line means, and asking again, are the asker's.
 """
 
 from __future__ import annotations
@@ -13,7 +18,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Protocol, TextIO
 
@@ -30,6 +35,11 @@ class Partner(Protocol):
     def ask(self, request: str) -> PartnerAnswer:
         """Ask the person to do ``request``; block until they answer."""
         ...
+
+
+def spoken_question(question: str, choices: Sequence[str]) -> str:
+    """A question and its numbered choices as one text to speak."""
+    return " ".join([question, *(f"{n}: {c}." for n, c in enumerate(choices, 1))])
 
 
 _WORDS = {
@@ -114,6 +124,22 @@ class TerminalPartner:
             self.spoken.append(wav)
             play(wav)
 
+    def answer(self, question: str, choices: Sequence[str], retry: str | None = None) -> str | None:
+        """Print (and speak) the question with its numbered choices; the line typed, None at
+        the end of the input. Asked again (``retry``), it says why before the question."""
+        if retry is not None:
+            print(f"  {retry}", file=self.output)
+        print(f"ROBOT: {question}", file=self.output)
+        for n, c in enumerate(choices, 1):
+            print(f"  {n}. {c}", file=self.output)
+        self._say(spoken_question(question, choices) if retry is None else f"{retry}. {question}")
+        print(f"  [1-{len(choices)}] > ", end="", file=self.output, flush=True)
+        line = self.input.readline()
+        if line == "":
+            print("", file=self.output)
+            return None
+        return line.rstrip("\n")
+
     def ask(self, request: str) -> PartnerAnswer:
         print(f"ROBOT: {request}", file=self.output)
         self._say(request)
@@ -130,11 +156,21 @@ class TerminalPartner:
 
 
 class ScriptedPartner:
-    """Answers from a list, in order; records the requests it was given."""
+    """Answers from a list, in order; records the requests it was given.
 
-    def __init__(self, answers: Iterable[PartnerAnswer | str]) -> None:
+    ``replies`` are the lines it answers questions with, in order (None: no answer); when
+    they run out it gives no answer. The questions are recorded in ``questions``.
+    """
+
+    def __init__(self, answers: Iterable[PartnerAnswer | str] = (), replies: Iterable[str | None] = ()) -> None:
         self.answers: list[PartnerAnswer] = [self._coerce(a) for a in answers]
         self.requests: list[str] = []
+        self.replies: list[str | None] = list(replies)
+        self.questions: list[str] = []
+
+    def answer(self, question: str, choices: Sequence[str], retry: str | None = None) -> str | None:
+        self.questions.append(question)
+        return self.replies.pop(0) if self.replies else None
 
     @staticmethod
     def _coerce(answer: PartnerAnswer | str) -> PartnerAnswer:
@@ -153,10 +189,16 @@ class ScriptedPartner:
 
 
 class AutoPartner:
-    """Always answers DONE; records the requests."""
+    """Always answers DONE, and yes to every question (the reading the robot would cook); records
+    the requests and the questions."""
 
     def __init__(self) -> None:
         self.requests: list[str] = []
+        self.questions: list[str] = []
+
+    def answer(self, question: str, choices: Sequence[str], retry: str | None = None) -> str | None:
+        self.questions.append(question)
+        return "1"
 
     def ask(self, request: str) -> PartnerAnswer:
         self.requests.append(request)
