@@ -8,7 +8,9 @@ one function of :mod:`bakebot.evaluate`.
   or with ``--test`` fixed test recipes against growing training sets
   (:func:`~bakebot.evaluate.protocol.data_curve`);
 - ``segmentation``: sentence splitting (:func:`~bakebot.evaluate.segmentation.evaluate_segmentation`);
-- ``ids``: the derived ingredient ids (:func:`~bakebot.evaluate.ids.id_agreement`).
+- ``ids``: the derived ingredient ids (:func:`~bakebot.evaluate.ids.id_agreement`);
+- ``questions``: recipe accuracy against questions asked of a gold partner
+  (:func:`~bakebot.evaluate.questions.question_curve`).
 """
 
 from __future__ import annotations
@@ -263,6 +265,50 @@ def ids_cmd(
         typer.echo(f"  {m.recipe}: {m.text!r}: corpus {m.gold}, derived {m.derived}")
     if len(score.mismatches) > show:
         typer.echo(f"  ... {len(score.mismatches) - show} more")
+
+
+@evaluate_app.command("questions", short_help="Recipe accuracy against questions asked of a gold partner.")
+def questions_cmd(
+    corpus: Corpus = None,
+    model: ModelFile = None,
+    budget: Annotated[
+        list[int] | None,
+        typer.Option("--questions", min=0, help="A number of questions per recipe (repeat for more; default 0, 1, 2, "
+                     "3 and 5)."),
+    ] = None,
+    seed: Annotated[int, typer.Option(help="Seed of the sentences asked at random.")] = 0,
+    out: Annotated[Path, typer.Option(help="Folder for questions.json and questions.png.")] = DEFAULT_OUT,
+    as_json: Json = False,
+) -> None:
+    """Recipe accuracy end to end against the questions asked per recipe (default corpus: corpus/bakebot/dev).
+
+    Before each recipe is scored, a partner who answers from the gold labels (the gold reading when it is among
+    the choices, else "do it for me") is asked about the N sentences the model is least sure of, and, beside it,
+    about N sentences drawn at random. Writes questions.json and questions.png under --out."""
+    from bakebot.evaluate.questions import BUDGETS, draw_curve, question_curve
+    from bakebot.files import write_text_atomic
+    from bakebot.recipe import split_sentences
+
+    recipes = _load(_corpus_dirs(corpus, "bakebot/dev"))
+    curve = question_curve(load_model(model), recipes, split_sentences, tuple(budget or BUDGETS), seed)
+    d = curve.as_dict()
+    write_text_atomic(out / "questions.json", json.dumps(d, indent=2))
+    draw_curve(curve, out / "questions.png")
+    if as_json:
+        typer.echo(json.dumps(d, indent=2))
+        return
+    typer.echo(f"{d['recipes']} recipes, {d['sentences']} sentences; a gold partner answers (the gold reading when "
+               f"offered, else do it for me); random seed {seed}")
+    typer.echo(f"{'questions':>10}{'asked/recipe':>14}{'least sure: exact':>20}{'changed':>9}{'gold offered':>14}"
+               f"{'random: exact':>16}{'changed':>9}")
+    for n in d["budgets"]:
+        ls, rnd = d["least-sure"][str(n)], d["random"][str(n)]
+        typer.echo(f"{n:>10}{ls['questions_per_recipe']:>14.2f}"
+                   + f"{ls['recipe_accuracy']:.1%} ({ls['recipes_exact']})".rjust(20)
+                   + f"{ls['readings_changed']:>9}{ls['gold_offered']:>8}/{ls['questions']:<5}"
+                   + f"{rnd['recipe_accuracy']:.1%} ({rnd['recipes_exact']})".rjust(16)
+                   + f"{rnd['readings_changed']:>9}")
+    typer.echo(f"wrote {out}/questions.json and {out}/questions.png")
 
 
 def _unchecked(dirs: list[Path]) -> list[CorpusRecipe]:

@@ -117,6 +117,12 @@ class Scores:
         return out
 
 
+def own_sentences(recipe: CorpusRecipe, splitter: Splitter) -> list[str]:
+    """The recipe's sentences as the system splits its raw steps (what end-to-end scores read)."""
+    steps = recipe.instructions or tuple(s.text for s in recipe.sentences)
+    return [s for step in steps for s in splitter(step)]
+
+
 def evaluate(
     model: Grounder,
     recipes: Sequence[CorpusRecipe],
@@ -160,9 +166,7 @@ def evaluate(
         sc.recipe_correct_no_numbers += _strip_numbers(flat) == _strip_numbers(gold_flat)
         sc.recipe_correct_end_state += end_state(joint.state) == end_state(states[-1][0])
         if end_to_end and splitter is not None:
-            steps = r.instructions or tuple(s.text for s in r.sentences)
-            sentences = [s for step in steps for s in splitter(step)]
-            e2e = model.predict(sentences, ings, space)
+            e2e = model.predict(own_sentences(r, splitter), ings, space)
             sc.recipe_correct += tuple(a for acts in e2e.steps for a in acts) == gold_flat
         else:
             sc.recipe_correct += flat == gold_flat
