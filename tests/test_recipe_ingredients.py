@@ -74,3 +74,13 @@ def test_id_agreement_on_dev(corpus_root: Path) -> None:
     assert score.lines == sum(len(r.ingredients) for r in recipes)
     assert score.lines - score.matched == len(score.mismatches)
     assert score.share >= 0.85
+
+
+def test_the_kitchen_measures_names_are_pints_own() -> None:
+    from bakebot.recipe.units import PINT_NAMES, canonical_unit, pint_unit
+
+    assert len(PINT_NAMES) > 10
+    assert {name: pint_unit(name) for name in PINT_NAMES} == {name: name for name in PINT_NAMES}
+    # a unit outside the kitchen measures is pint's to name; a word pint does not know is no unit
+    assert canonical_unit("mm") == pint_unit("mm") == "millimeter"
+    assert canonical_unit("flour") is None

@@ -20,7 +20,6 @@ from pathlib import Path
 
 from bakebot.errors import RecipeReadError
 from bakebot.recipe.corpus_file import parse_corpus
-from bakebot.recipe.html import parse_html
 from bakebot.recipe.model import Recipe
 from bakebot.recipe.text import parse_text
 
@@ -68,6 +67,8 @@ def read_bytes(raw: bytes, name: str = "<bytes>") -> Recipe:
             return parse_corpus(data, name)
         kind = "html"  # the JSON data of a web page (some sites serve their recipes so)
     if kind == "html":
+        from bakebot.recipe.html import parse_html  # recipe-scrapers, imported only for a web page
+
         return parse_html(text, name)
     return parse_text(text, name)
 

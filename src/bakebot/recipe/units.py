@@ -2,13 +2,19 @@
 
 Kitchen counts that are no physical unit ("can", "stick", "pinch", "clove") are units of
 the line too; they keep their singular spelling.
+
+``pint`` is imported only for a unit outside the kitchen measures below: building its unit
+registry takes longer than reading a whole recipe, and the measures' names are pint's own
+(``tests/test_recipe_ingredients.py`` checks that pint gives each of them unchanged).
 """
 
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
-import pint
+if TYPE_CHECKING:
+    import pint
 
 #: spellings of kitchen measures, as they appear in ingredient lines → the name pint knows
 _ALIASES = {
@@ -29,6 +35,8 @@ _ALIASES = {
     "gal": "gallon", "gallon": "gallon", "gallons": "gallon",
     "inch": "inch", "inches": "inch", "in": "inch", "cm": "centimeter",
 }  # fmt: skip
+#: the names above: pint's canonical names of those units, so no registry is needed for them
+PINT_NAMES = frozenset(_ALIASES.values())
 #: counts of the kitchen that pint does not know: word → singular
 _COUNTS = {
     "can": "can", "cans": "can", "tin": "tin", "tins": "tin", "jar": "jar", "jars": "jar",
@@ -52,6 +60,8 @@ _AMBIGUOUS = frozenset({"clove", "cloves", "bar", "bars", "square", "squares", "
 
 @lru_cache(maxsize=1)
 def _registry() -> pint.UnitRegistry:
+    import pint
+
     return pint.UnitRegistry()
 
 
@@ -72,6 +82,15 @@ def canonical_unit(word: str) -> str | None:
     if w in _COUNTS:
         return _COUNTS[w]
     name = _ALIASES.get(w, w)
+    if name in PINT_NAMES:
+        return name
+    return pint_unit(name)
+
+
+def pint_unit(name: str) -> str | None:
+    """The canonical name pint's unit registry gives ``name``, or None if it knows no such unit."""
+    import pint
+
     try:
         return str(_registry().parse_units(name))
     except (pint.errors.UndefinedUnitError, ValueError, AttributeError, TypeError, AssertionError):
