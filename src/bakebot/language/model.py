@@ -19,11 +19,7 @@ import json
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
-
-import numpy as np
-import scipy.optimize
-import scipy.sparse
+from typing import TYPE_CHECKING, Any
 
 from bakebot import __version__
 from bakebot.corpus import CorpusRecipe
@@ -36,6 +32,10 @@ from bakebot.language.cache import ScoreCache, SentenceCache
 from bakebot.language.features import FEATURE_GROUPS, FeatureSet, SeqContext, feature_set, in_groups
 from bakebot.language.mentions import IngredientWords, ingredient_words
 from bakebot.language.search import Candidate, RecipePath, search_recipe, search_sentence
+
+if TYPE_CHECKING:  # numpy and scipy only train: a process that only reads recipes does not import them
+    import numpy as np
+    import scipy.sparse
 
 MODEL_FORMAT = 1
 
@@ -188,6 +188,8 @@ class Grounder:
         examples = self.examples(recipes)
         if not examples:
             raise ModelError("no labelled sentences to train on")
+        import numpy as np
+
         self.space_ = examples[0].space
         rng = np.random.default_rng(self.random_state)
         order = rng.permutation(len(examples))
@@ -237,6 +239,9 @@ class Grounder:
         pools: list[dict[tuple[Action, ...], None]],
         index: dict[str, int],
     ) -> tuple[scipy.sparse.csr_matrix, np.ndarray, np.ndarray]:
+        import numpy as np
+        import scipy.sparse
+
         rows: list[int] = []
         cols: list[int] = []
         vals: list[float] = []
@@ -383,6 +388,9 @@ def _edits(ex: Example) -> list[tuple[Action, ...]]:
 def _optimise(
     X: scipy.sparse.csr_matrix, groups: np.ndarray, gold_rows: np.ndarray, w0: np.ndarray, l2: np.ndarray
 ) -> tuple[np.ndarray, float]:
+    import numpy as np
+    import scipy.optimize
+
     starts = groups[:-1]
     sizes = np.diff(groups)
     group_of = np.repeat(np.arange(len(sizes)), sizes)
