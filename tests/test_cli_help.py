@@ -16,9 +16,10 @@ runner = CliRunner()
 def _commands(group: Any, path: tuple[str, ...] = ()) -> list[tuple[tuple[str, ...], Any]]:
     """Every command under ``group`` (typer's own click objects), with its path of names."""
     out = [(path, group)]
-    if hasattr(group, "commands"):
-        for name, sub in group.commands.items():
-            out += _commands(sub, (*path, name))
+    if hasattr(group, "list_commands"):  # (bakebot's own group loads a command when asked for it)
+        ctx = group.make_context(group.name, ["--help"], resilient_parsing=True)
+        for name in group.list_commands(ctx):
+            out += _commands(group.get_command(ctx, name), (*path, name))
     return out
 
 
