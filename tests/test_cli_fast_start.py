@@ -9,6 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import typer
 
 import bakebot.cli
@@ -65,3 +66,23 @@ def test_python_dash_m_bakebot_runs_the_command() -> None:
     out = subprocess.run([sys.executable, "-m", "bakebot", "parse", str(DEMO), "--json"], capture_output=True,
                          text=True, check=True, timeout=120)
     assert json.loads(out.stdout)["title"] == "Afghan Biscuits"
+
+
+def test_the_bench_times_fresh_parse_processes_beside_the_bare_interpreter() -> None:
+    from bakebot.evaluate.parse_bench import cold_start
+
+    out = cold_start(DEMO, runs=2)
+    assert (out["recipe"], out["runs"]) == ("afghan-biscuits.txt", 2)
+    assert len(out["bakebot_parse_runs_ms"]) == len(out["python_pass_runs_ms"]) == 2
+    assert out["bakebot_parse_ms"] > 0 and out["python_pass_ms"] > 0
+    assert min(out["bakebot_parse_runs_ms"]) <= out["bakebot_parse_ms"] <= max(out["bakebot_parse_runs_ms"])
+
+
+def test_a_cold_start_that_fails_says_which_command_and_why(tmp_path: Path) -> None:
+    from bakebot.errors import BakebotError
+    from bakebot.evaluate.parse_bench import cold_start
+
+    with pytest.raises(BakebotError, match=r"bakebot parse .*missing\.txt exited with status 2: .*missing\.txt"):
+        cold_start(tmp_path / "missing.txt", runs=1)
+    with pytest.raises(BakebotError, match="at least 1"):
+        cold_start(DEMO, runs=0)

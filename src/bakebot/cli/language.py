@@ -22,7 +22,7 @@ def register(app: typer.Typer) -> None:
     app.command("train", short_help="Train the grounding model on labelled corpora.")(train_cmd)
     app.command("parse", short_help="Each sentence's kitchen actions, with the model's p.")(parse_cmd)
     app.command("explain")(explain_cmd)
-    app.command("bench", short_help="Parse, training and planner timings on this machine.")(bench_cmd)
+    app.command("bench", short_help="Cold start, parse, training and planner timings on this machine.")(bench_cmd)
 
 
 def _load(dirs: list[Path]) -> list[CorpusRecipe]:
@@ -141,16 +141,23 @@ def bench_cmd(
     corpus: Corpus = None,
     model: Annotated[Path | None, typer.Option(help="Model file (default: the shipped model).")] = None,
     repeat: Annotated[int, typer.Option(help="Times each recipe is parsed; the best time counts.")] = 3,
+    cold_runs: Annotated[
+        int, typer.Option(min=0, help="Fresh `bakebot parse` processes of the demo recipe timed, and as many of "
+                          "`python -c pass`; the medians count (0: no cold start).")
+    ] = 5,
     as_json: Annotated[bool, typer.Option("--json", help="Print the timings as JSON.")] = False,
 ) -> None:
-    """Parse time per recipe, training time, and how parse time grows with sentences and ingredients."""
-    from bakebot.evaluate.parse_bench import bench
+    """Cold start, parse time per recipe, training time, and how parse time grows with sentences and ingredients."""
+    from bakebot.data import demo_recipe
+    from bakebot.evaluate.parse_bench import bench, cold_start
     from bakebot.evaluate.planner_bench import bench_planner
     from bakebot.pipeline import gold_action_plan
 
     recipes = _load(_corpus_dirs(corpus, "bakebot/dev"))
-    result = bench(recipes, load_model(model), repeat=repeat,
-                   train_dirs=_corpus_dirs(None, "bakebot/train") if corpus is None else None)
+    grounder = load_model(model)
+    result = {"cold_start": cold_start(demo_recipe(), cold_runs, model)} if cold_runs else {}
+    result |= bench(recipes, grounder, repeat=repeat,
+                    train_dirs=_corpus_dirs(None, "bakebot/train") if corpus is None else None)
     result["motion_planner"] = bench_planner([gold_action_plan(r.path) for r in recipes], repeats=1)
     if as_json:
         typer.echo(json.dumps(result, indent=2))

@@ -4,17 +4,24 @@ Each time is the best of ``repeat`` wall-clock runs (``time.perf_counter``), as 
 advises: on a shared virtual machine the slower runs measure the neighbours, not the code.
 Per-recipe times are then summarised by their median and spread over the dev recipes.
 They are figures for this machine, printed by ``bakebot bench``, never asserted by tests.
+
+:func:`cold_start` times whole fresh processes instead (``bakebot parse`` of a recipe beside
+``python -c pass``, the interpreter's own start), each run's wall time from start to exit;
+there the median counts, since every process pays the imports afresh.
 """
 
 from __future__ import annotations
 
 import statistics
+import subprocess
+import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from bakebot.corpus import CorpusRecipe, load_corpus
+from bakebot.errors import BakebotError
 from bakebot.language.model import Grounder
 
 FOODS = (
@@ -32,6 +39,38 @@ def _time(fn: Any, repeat: int) -> list[float]:
         fn()
         out.append((time.perf_counter() - t) * 1000)
     return out
+
+
+def _run(command: list[str]) -> float:
+    """Wall milliseconds of one fresh process ``command``, which must succeed."""
+    t = time.perf_counter()
+    done = subprocess.run(command, stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=300)
+    ms = (time.perf_counter() - t) * 1000
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or ["no message"])[-1]
+        raise BakebotError(f"cold start: {' '.join(command)} exited with status {done.returncode}: {last}")
+    return ms
+
+
+def cold_start(recipe: Path, runs: int = 5, model: Path | None = None) -> dict[str, Any]:
+    """Median wall time of ``runs`` fresh ``bakebot parse RECIPE`` processes and of ``runs`` of
+    ``python -c pass``, taken in turn so that both meet the same load on the machine."""
+    if runs < 1:
+        raise BakebotError(f"cold start: runs must be at least 1; got {runs}")
+    parse = [sys.executable, "-m", "bakebot", "parse", str(recipe)] + (["--model", str(model)] if model else [])
+    python = [sys.executable, "-c", "pass"]
+    parse_ms, python_ms = [], []
+    for _ in range(runs):
+        python_ms.append(_run(python))
+        parse_ms.append(_run(parse))
+    return {
+        "recipe": recipe.name,
+        "runs": runs,
+        "bakebot_parse_ms": round(statistics.median(parse_ms), 1),
+        "python_pass_ms": round(statistics.median(python_ms), 1),
+        "bakebot_parse_runs_ms": [round(ms, 1) for ms in parse_ms],
+        "python_pass_runs_ms": [round(ms, 1) for ms in python_ms],
+    }
 
 
 def _parse(model: Grounder, sentences: Sequence[str], ingredients: Sequence[tuple[str, str]]) -> None:
