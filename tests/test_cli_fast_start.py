@@ -74,7 +74,7 @@ def test_the_bench_times_fresh_parse_processes_beside_the_bare_interpreter() -> 
     out = cold_start(DEMO, runs=2)
     assert (out["recipe"], out["runs"]) == ("afghan-biscuits.txt", 2)
     assert len(out["bakebot_parse_runs_ms"]) == len(out["python_pass_runs_ms"]) == 2
-    assert out["bakebot_parse_ms"] > 0 and out["python_pass_ms"] > 0
+    assert out["bakebot_parse_ms"] > 0 and out["python_pass_ms"] > 0 and out["bakebot_parse_cpu_ms"] > 0
     assert min(out["bakebot_parse_runs_ms"]) <= out["bakebot_parse_ms"] <= max(out["bakebot_parse_runs_ms"])
 
 

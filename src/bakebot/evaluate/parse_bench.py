@@ -6,12 +6,13 @@ Per-recipe times are then summarised by their median and spread over the dev rec
 They are figures for this machine, printed by ``bakebot bench``, never asserted by tests.
 
 :func:`cold_start` times whole fresh processes instead (``bakebot parse`` of a recipe beside
-``python -c pass``, the interpreter's own start), each run's wall time from start to exit;
-there the median counts, since every process pays the imports afresh.
+``python -c pass``, the interpreter's own start), each run's wall time from start to exit
+(and its CPU time); there the median counts, since every process pays the imports afresh.
 """
 
 from __future__ import annotations
 
+import resource
 import statistics
 import subprocess
 import sys
@@ -41,15 +42,18 @@ def _time(fn: Any, repeat: int) -> list[float]:
     return out
 
 
-def _run(command: list[str]) -> float:
-    """Wall milliseconds of one fresh process ``command``, which must succeed."""
+def _run(command: list[str]) -> tuple[float, float]:
+    """Wall and CPU milliseconds (user and system) of one fresh process ``command``, which must succeed."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     done = subprocess.run(command, stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=300)
     ms = (time.perf_counter() - t) * 1000
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if done.returncode != 0:
         last = (done.stderr.strip().splitlines() or ["no message"])[-1]
         raise BakebotError(f"cold start: {' '.join(command)} exited with status {done.returncode}: {last}")
-    return ms
+    cpu = (after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime) * 1000
+    return ms, cpu
 
 
 def cold_start(recipe: Path, runs: int = 5, model: Path | None = None) -> dict[str, Any]:
@@ -59,15 +63,21 @@ def cold_start(recipe: Path, runs: int = 5, model: Path | None = None) -> dict[s
         raise BakebotError(f"cold start: runs must be at least 1; got {runs}")
     parse = [sys.executable, "-m", "bakebot", "parse", str(recipe)] + (["--model", str(model)] if model else [])
     python = [sys.executable, "-c", "pass"]
-    parse_ms, python_ms = [], []
+    python_runs = []
+    parse_runs = []
     for _ in range(runs):
-        python_ms.append(_run(python))
-        parse_ms.append(_run(parse))
+        python_runs.append(_run(python))
+        parse_runs.append(_run(parse))
+    parse_ms, parse_cpu = zip(*parse_runs, strict=True)
+    python_ms, python_cpu = zip(*python_runs, strict=True)
     return {
         "recipe": recipe.name,
         "runs": runs,
         "bakebot_parse_ms": round(statistics.median(parse_ms), 1),
         "python_pass_ms": round(statistics.median(python_ms), 1),
+        # CPU time, which a busy machine inflates less than wall time
+        "bakebot_parse_cpu_ms": round(statistics.median(parse_cpu), 1),
+        "python_pass_cpu_ms": round(statistics.median(python_cpu), 1),
         "bakebot_parse_runs_ms": [round(ms, 1) for ms in parse_ms],
         "python_pass_runs_ms": [round(ms, 1) for ms in python_ms],
     }
