@@ -33,6 +33,7 @@ from bakebot.kitchen import EXTENDED, Action, ActionSpace, KitchenState, apply, 
 from bakebot.kitchen.state import SPACES, transition
 from bakebot.language.analysis import SentenceAnalysis
 from bakebot.language.cache import ScoreCache, SentenceCache
+from bakebot.language.calibration import IDENTITY, Calibration
 from bakebot.language.features import FEATURE_GROUPS, FeatureSet, SeqContext, feature_set, in_groups
 from bakebot.language.mentions import IngredientWords, ingredient_words
 from bakebot.language.search import Candidate, RecipePath, search_recipe, search_sentence
@@ -122,6 +123,9 @@ class Grounder:
     weights_: dict[str, float] = field(init=False, default_factory=dict, repr=False)
     training_: dict[str, Any] = field(init=False, default_factory=dict, repr=False)
     space_: ActionSpace = field(init=False, default=EXTENDED, repr=False)
+    #: what the p of a prediction means (:mod:`bakebot.language.calibration`): fitted after
+    #: training (:func:`bakebot.evaluate.calibration.calibrate`), the identity until then
+    calibration_: Calibration = field(init=False, default=IDENTITY, repr=False)
 
     def __post_init__(self) -> None:
         feature_set(self.feature_set)  # raises ModelError naming the feature sets
@@ -224,6 +228,7 @@ class Grounder:
             history.append({"round": rnd, "new_negatives": added, "loss": round(loss, 4), "features": len(index)})
         self.weights_ = weights
         self.training_ = {"sentences": len(examples), "rounds": history}
+        self.calibration_ = IDENTITY  # a calibration fitted to other weights means nothing for these
         return self
 
     def _negative(self, ex: Example, c: Candidate) -> bool:
@@ -276,12 +281,13 @@ class Grounder:
         return self.search(self.sentence_features(text, recipe_words(ingredients)), state, space)
 
     def search(self, sf: SentenceCache, state: KitchenState, space: ActionSpace | None = None) -> list[Candidate]:
-        """:meth:`predict_sentence` for a sentence already analysed (``sentence_features``)."""
+        """:meth:`predict_sentence` for a sentence already analysed (``sentence_features``); the
+        candidates' ``p`` are calibrated by :attr:`calibration_`."""
         self._check_fitted()
         space = space or self.space_
-        return search_sentence(
+        return self.calibration_.apply(search_sentence(
             sf, state, space, ScoreCache(sf, self.weights_), self.beam_width, self.depth_for(state), self.margin
-        )
+        ))
 
     def score(
         self, sf: SentenceCache, state: KitchenState, actions: Sequence[Action], space: ActionSpace | None = None
@@ -301,20 +307,25 @@ class Grounder:
     def predict(
         self, sentences: Sequence[str], ingredients: Sequence[tuple[str, str]], space: ActionSpace | None = None
     ) -> RecipePath:
-        """The best action sequence for a whole recipe, jointly over its sentences."""
+        """The best action sequence for a whole recipe, jointly over its sentences; its ``probs``
+        are calibrated by :attr:`calibration_` (the joint search ranks by the model's own)."""
         self._check_fitted()
         space = space or self.space_
         words = recipe_words(ingredients)
         sfs = [self.sentence_features(t, words) for t in sentences]
         start = KitchenState.initial(i for i, _ in ingredients)
         return search_recipe(
-            sfs, start, space, self.weights_, self.beam_width, self.depth_for, self.recipe_beam, self.margin
+            sfs, start, space, self.weights_, self.beam_width, self.depth_for, self.recipe_beam, self.margin,
+            None if self.calibration_.identity else self.calibration_.apply,
         )
 
     # -- files ----------------------------------------------------------------------------
 
     def to_dict(self, data_hash: str | None = None) -> dict[str, Any]:
-        return {
+        """The model file's content; a calibration other than the identity is its ``calibration``
+        (a file without one means the identity)."""
+        calibration = {} if self.calibration_ == IDENTITY else {"calibration": self.calibration_.to_dict()}
+        return calibration | {
             "format": MODEL_FORMAT,
             "bakebot_version": __version__,
             "feature_set_version": self._features.version,
@@ -360,7 +371,19 @@ class Grounder:
         model.training_ = dict(data.get("training") or {}) or {"loaded": str(p)}
         model.training_["data_hash"] = data.get("data_hash")
         model.training_["feature_set_version"] = data.get("feature_set_version")
+        model.calibration_ = Calibration.from_dict(data.get("calibration"), str(p))
         return model
+
+
+def write_calibration(path: str | Path, calibration: Calibration, output: str | Path | None = None) -> None:
+    """The model file at ``path`` with its ``calibration`` set (the identity removes it), written
+    atomically to ``output`` (default: ``path`` itself); nothing else in the file changes."""
+    Grounder.load(path)  # a model file, or a ModelError naming what is wrong with it
+    data = json.loads(Path(path).read_text(encoding="utf-8"))
+    data.pop("calibration", None)
+    if calibration != IDENTITY:
+        data["calibration"] = calibration.to_dict()
+    write_text_atomic(output if output is not None else path, json.dumps(data, indent=0, sort_keys=True))
 
 
 def _edits(ex: Example) -> list[tuple[Action, ...]]:
@@ -417,4 +440,4 @@ def data_hash(recipes: Iterable[CorpusRecipe]) -> str:
     return h.hexdigest()[:16]
 
 
-__all__ = ["Example", "Grounder", "data_hash", "feature_set_version", "lenient_states"]
+__all__ = ["Example", "Grounder", "data_hash", "feature_set_version", "lenient_states", "write_calibration"]

@@ -146,24 +146,29 @@ def search_recipe(
     depth_for: Callable[[KitchenState], int] = lambda s: 7,
     recipe_beam: int = 5,
     margin: float = math.inf,
+    calibrate: Callable[[list[Candidate]], list[Candidate]] | None = None,
 ) -> RecipePath:
-    """The best joint sequence over a recipe's sentences."""
+    """The best joint sequence over a recipe's sentences.
+
+    ``calibrate`` maps a sentence's candidates to calibrated probabilities: the path's
+    ``probs`` are then the calibrated ones, while the joint search still ranks by the
+    model's own (so a calibration changes no prediction)."""
     shared: SharedScores = {}  # the scores of the parts of a step that are the same for every sentence
     caches = [ScoreCache(sf, weights, shared) for sf in sentences]
     paths = [RecipePath((), (), 0.0, start)]
-    memo: dict[tuple[int, KitchenState], list[Candidate]] = {}
+    memo: dict[tuple[int, KitchenState], tuple[list[Candidate], list[Candidate]]] = {}
     for i, sf in enumerate(sentences):
         grown: dict[tuple[tuple[Action, ...], ...], RecipePath] = {}
         for path in paths:
             key = (i, path.state)
-            cands = memo.get(key)
-            if cands is None:
+            found = memo.get(key)
+            if found is None:
                 cands = search_sentence(sf, path.state, space, caches[i], beam, depth_for(path.state), margin)
-                memo[key] = cands
-            for c in cands[:recipe_beam]:
+                found = memo[key] = (cands, calibrate(cands) if calibrate else cands)
+            for c, shown in zip(*(f[:recipe_beam] for f in found), strict=True):
                 steps = (*path.steps, c.actions)
                 lp = path.logp + math.log(max(c.p, 1e-300))
                 if steps not in grown or grown[steps].logp < lp:
-                    grown[steps] = RecipePath(steps, (*path.probs, c.p), lp, c.state)
+                    grown[steps] = RecipePath(steps, (*path.probs, shown.p), lp, c.state)
         paths = sorted(grown.values(), key=lambda p: -p.logp)[:recipe_beam]
     return paths[0]
