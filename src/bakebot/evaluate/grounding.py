@@ -74,6 +74,23 @@ class WrongSentence:
     search_error: bool = False  # the model scores the gold higher: the search did not reach it
 
 
+@dataclass(frozen=True)
+class SentencePrediction:
+    """One sentence's chosen candidate from its gold start state: its (calibrated) ``p``,
+    whether it is the gold, and ``gaps``: how far each other candidate the search found
+    scores below it (the model's raw scores), from which the p at any temperature follows."""
+
+    recipe: str
+    index: int
+    p: float
+    right: bool
+    gaps: tuple[float, ...]
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"recipe": self.recipe, "index": self.index, "p": round(self.p, 6), "right": self.right,
+                "gaps": list(self.gaps)}
+
+
 @dataclass
 class Scores:
     recipes: int = 0
@@ -90,6 +107,7 @@ class Scores:
     predicted_unsupported: int = 0
     wrong: list[WrongSentence] = field(default_factory=list)
     errors: Counter[str] = field(default_factory=Counter)
+    predictions: list[SentencePrediction] = field(default_factory=list)
 
     @staticmethod
     def _share(n: int, d: int) -> float:
@@ -138,7 +156,10 @@ def evaluate(
         for i, (start, ok) in enumerate(states[:-1]):
             gold = r.gold(i)
             sf = model.sentence_features(r.sentences[i].text, words)
-            best = model.search(sf, start, space)[0]
+            cands = model.search(sf, start, space)
+            best = cands[0]
+            sc.predictions.append(SentencePrediction(r.id, i + 1, best.p, best.actions == gold,
+                                                     tuple(round(best.score - c.score, 4) for c in cands[1:])))
             sc.sentence_correct_end_state += end_state(best.state) == end_state(states[i + 1][0])
             sc.sentences += 1
             gold_actions.append(gold)

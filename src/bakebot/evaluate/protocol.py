@@ -97,7 +97,8 @@ def _run(job: Job) -> dict[str, Any]:
     d = sc.as_dict()
     scores = {k: v for k, v in d.items() if k in METRICS}
     return scores | {"sentences": sc.sentences, "sentences_right": sc.sentence_correct, "errors": d["errors"],
-                     "wrong": d["wrong"], "search_errors": sc.search_errors}
+                     "wrong": d["wrong"], "search_errors": sc.search_errors,
+                     "predictions": [pr.as_dict() for pr in sc.predictions]}
 
 
 def run_jobs(
@@ -106,7 +107,10 @@ def run_jobs(
     cache: Path | None,
     workers: int | None = None,
     progress: Callable[[Job, dict[str, Any]], None] | None = None,
+    required: Sequence[str] = (),
 ) -> dict[str, dict[str, Any]]:
+    """Each job's result, read from ``cache`` when it holds it (with every key of
+    ``required``: an entry from before a result recorded them is recomputed), else computed."""
     by_id = {r.id: r for r in recipes}
     results: dict[str, dict[str, Any]] = {}
     todo = []
@@ -114,8 +118,10 @@ def run_jobs(
         f = cache / f"{job.key()}.json" if cache else None
         if f is not None and f.exists():
             try:
-                results[job.key()] = json.loads(f.read_text())
-                continue
+                cached = json.loads(f.read_text())
+                if isinstance(cached, dict) and all(k in cached for k in required):
+                    results[job.key()] = cached
+                    continue
             except (OSError, json.JSONDecodeError):
                 pass  # a damaged cache entry is recomputed
         todo.append(job)
@@ -222,13 +228,7 @@ def cross_validate(
     ``config`` sets :class:`Grounder` parameters (``l2``, ``lexical_l2``, ``beam_width``, ...)
     for every fold's model, to compare settings on the same folds."""
     settings = _checked(config, feature_sets)
-    ids = sorted(r.id for r in recipes)
-    parts = folds(ids, k, seed)
-    jobs = [
-        Job(fs, f, len(tr), tuple(tr), tuple(te), seed, settings)
-        for fs in feature_sets
-        for f, (tr, te) in enumerate(parts)
-    ]
+    ids, jobs = _fold_jobs(recipes, k, seed, feature_sets, settings)
     res = run_jobs(jobs, recipes, cache, workers, progress)
     out: dict[str, Any] = {"folds": k, "seed": seed, "recipes": len(ids), "config": dict(settings)}
     for fs in feature_sets:
@@ -239,6 +239,35 @@ def cross_validate(
         wrong = sorted((w for v in values for w in v["wrong"]), key=lambda w: (w["recipe"], w["index"]))
         out[fs] = _summary(values) | total | {"errors": dict(errors.most_common()), "wrong": wrong}
     return out
+
+
+def _fold_jobs(
+    recipes: Sequence[CorpusRecipe], k: int, seed: int, feature_sets: Sequence[str],
+    settings: tuple[tuple[str, Any], ...],
+) -> tuple[list[str], list[Job]]:
+    ids = sorted(r.id for r in recipes)
+    parts = folds(ids, k, seed)
+    return ids, [Job(fs, f, len(tr), tuple(tr), tuple(te), seed, settings)
+                 for fs in feature_sets for f, (tr, te) in enumerate(parts)]
+
+
+def out_of_fold(
+    recipes: Sequence[CorpusRecipe],
+    k: int = 4,
+    seed: int = 0,
+    feature_set: str = "full",
+    cache: Path | None = None,
+    workers: int | None = None,
+    progress: Callable[[Job, dict[str, Any]], None] | None = None,
+    config: Mapping[str, Any] | None = None,
+) -> list[list[dict[str, Any]]]:
+    """Each fold's sentence predictions (:class:`~bakebot.evaluate.grounding.SentencePrediction`
+    as dicts, each sentence from its gold start state by the model of the fold that did not
+    see it): the folds and the jobs of :func:`cross_validate`, sharing its cache."""
+    settings = _checked(config, [feature_set])
+    _, jobs = _fold_jobs(recipes, k, seed, [feature_set], settings)
+    res = run_jobs(jobs, recipes, cache, workers, progress, required=("predictions",))
+    return [res[j.key()]["predictions"] for j in jobs]
 
 
 def learning_curve(
