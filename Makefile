@@ -36,6 +36,7 @@ test-slow: $(STAMP)
 
 model: $(STAMP)
 	$(BIN)/bakebot train --corpus $(or $(CORPUS),../shared/corpus)/bakebot/train --features full --seed 0 -o src/bakebot/data/model.json
+	$(BIN)/bakebot calibrate src/bakebot/data/model.json --corpus $(or $(CORPUS),../shared/corpus)/bakebot/train --folds 4
 
 clean:
 	rm -rf $(VENV) build *.egg-info src/*.egg-info

@@ -80,9 +80,15 @@ def model_cmd(
         typer.Option(help="Score margin that ends a prediction's search early (default: the model's own)."),
     ] = None,
     show: Annotated[int, typer.Option(min=0, help="How many wrong sentences to list.")] = 20,
+    out: Annotated[Path, typer.Option(help="Folder for the reliability diagram (reliability.png).")] = DEFAULT_OUT,
     as_json: Json = False,
 ) -> None:
-    """Score a trained model on a labelled corpus (default: corpus/bakebot/dev)."""
+    """Score a trained model on a labelled corpus (default: corpus/bakebot/dev), with the calibration of its p.
+
+    The expected calibration error (10 equal-width bins of p), the maximum calibration error and the Brier score of
+    each sentence's p from its gold start state against whether it is right; the reliability diagram is written as
+    reliability.png under --out, and --json carries the bins."""
+    from bakebot.evaluate.calibration import plot_reliability, reliability
     from bakebot.evaluate.grounding import evaluate
     from bakebot.recipe import split_sentences
 
@@ -94,6 +100,11 @@ def model_cmd(
         grounder.margin = _positive_margin(margin)
     sc = evaluate(grounder, recipes, splitter=split_sentences)
     d = sc.as_dict()
+    rel = reliability([s.p for s in sc.predictions], [s.right for s in sc.predictions])
+    c = grounder.calibration_
+    d["calibration"] = rel.as_dict() | {"model": None if c.identity else c.to_dict()}
+    plot_reliability(rel, out / "reliability.png",
+                     f"p of the sentences, {'T = ' + format(c.T, '.3g') if not c.identity else 'uncalibrated'}")
     if as_json:
         typer.echo(json.dumps(d, indent=2, ensure_ascii=False))
         return
@@ -106,6 +117,8 @@ def model_cmd(
     typer.echo(f"by end state (sentences / recipes)     {d['sentence_accuracy_end_state']:.1%} / "
                f"{d['recipe_accuracy_end_state']:.1%}  (the paper's scoring: the kitchen left as the gold leaves it)")
     _show_errors(d["sentences_wrong"], d["errors"], d["search_errors"])
+    typer.echo(f"calibration of p ({'T = ' + format(c.T, '.3f') if not c.identity else 'uncalibrated'})        "
+               f"ECE {rel.ece:.3f}, MCE {rel.mce:.3f}, Brier {rel.brier:.3f}; wrote {out / 'reliability.png'}")
 
 
 @evaluate_app.command("folds", short_help="K-fold cross-validation of full-features models.")

@@ -1,11 +1,11 @@
-"""``bakebot train``, ``parse``, ``explain`` and ``bench``: the language model's commands
+"""``bakebot train``, ``calibrate``, ``parse``, ``explain`` and ``bench``: the language model's commands
 (``bakebot evaluate`` is :mod:`bakebot.cli.evaluate`)."""
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -15,11 +15,15 @@ from bakebot.kitchen import format_actions
 from bakebot.language import Grounder, data_hash, load_model
 from bakebot.language.features import FEATURE_GROUPS
 
+if TYPE_CHECKING:
+    from bakebot.evaluate.protocol import Job
+
 LOW_P = 0.5
 
 
 def register(app: typer.Typer) -> None:
     app.command("train", short_help="Train the grounding model on labelled corpora.")(train_cmd)
+    app.command("calibrate", short_help="Fit a model's confidence on folds of its training corpus.")(calibrate_cmd)
     app.command("parse", short_help="Each sentence's kitchen actions, with the model's p.")(parse_cmd)
     app.command("explain")(explain_cmd)
     app.command("bench", short_help="Parse, training and planner timings on this machine.")(bench_cmd)
@@ -82,6 +86,47 @@ def train_cmd(
         f"trained {features} model on {len(recipes)} recipes, {model.training_['sentences']} sentences, "
         f"{len(model.weights_)} weights, {len(rounds)} rounds; wrote {output}"
     )
+
+
+def calibrate_cmd(
+    model: Annotated[Path, typer.Argument(help="Model file to calibrate.")],
+    corpus: Corpus = None,
+    folds: Annotated[int, typer.Option("--folds", "-k", min=2, help="Number of folds.")] = 4,
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Model file to write (default: MODEL itself).")
+    ] = None,
+    out: Annotated[
+        Path, typer.Option(help="Folder for the resumable cache of the fold models (that of bakebot evaluate folds).")
+    ] = Path("out/evaluate"),
+    as_json: Annotated[bool, typer.Option("--json", help="Print the calibration and the folds' bins as JSON.")] = False,
+) -> None:
+    """Fit the calibration of a model's p on k-fold cross-validation over its training corpus (default:
+    corpus/bakebot/train) and write it into the model file; its weights are not changed."""
+    from bakebot.evaluate.calibration import calibrate
+    from bakebot.language.model import write_calibration
+
+    grounder = Grounder.load(model)
+    recipes = _load(_corpus_dirs(corpus, "bakebot/train"))
+    trained_on = grounder.training_.get("data_hash")
+    if trained_on and trained_on != data_hash(recipes):
+        typer.echo(f"warning: {model} was trained on data {trained_on}, not on this corpus "
+                   f"({data_hash(recipes)}); the folds should be of the model's own training data", err=True)
+    progress = None if as_json else _fold_progress
+    fitted = calibrate(grounder, recipes, k=folds, cache=out / "cache", progress=progress)
+    target = output if output is not None else model
+    write_calibration(model, fitted.calibration, target)
+    if as_json:
+        typer.echo(json.dumps(fitted.as_dict(), indent=2))
+        return
+    c = fitted.calibration
+    typer.echo(f"temperature T = {c.T:.3f}, fitted on {c.fitted_on} ({c.sentences} sentences)")
+    typer.echo(f"ECE on the folds: {fitted.before.ece:.3f} before, {fitted.after.ece:.3f} after "
+               f"(per fold: {', '.join(f'{b.ece:.3f} -> {a.ece:.3f}' for b, a in fitted.per_fold)})")
+    typer.echo(f"wrote {target}")
+
+
+def _fold_progress(job: Job, r: dict[str, Any]) -> None:
+    typer.echo(f"  {job.key()}: sentence {r['sentence_accuracy']:.3f}", err=True)
 
 
 def parse_cmd(
