@@ -227,6 +227,7 @@ def test_evaluate_folds_cross_validates_over_the_corpus(tmp_path: Path) -> None:
         assert recipe.sentences[w["index"] - 1].text == w["text"] and w["gold"] != w["predicted"]
     assert sum(full["errors"].values()) >= len(wrong)  # each wrong sentence got at least one thing wrong
     assert full["search_errors"] == sum(w["search_error"] for w in wrong)
+    assert 0.0 <= full["calibration"]["ece"] <= full["calibration"]["mce"] <= 1.0
     # a second run is read back from the cache, identical
     assert invoke("evaluate", "folds", "-k", "2", "--corpus", CORPUS, "--out", tmp_path, "--json") == (code, out)
     # the text output lists the wrong sentences and what they got wrong only when asked

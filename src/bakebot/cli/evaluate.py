@@ -159,6 +159,10 @@ def folds_cmd(
                f"({f['sentence_accuracy']['std']:.1%})")
     typer.echo(f"{'recipe accuracy, gold sentences':36}{f['recipe_accuracy']['mean']:.1%} "
                f"({f['recipe_accuracy']['std']:.1%})")
+    if "calibration" in f:
+        c = f["calibration"]
+        typer.echo(f"{'calibration of p, out of fold':36}ECE {c['ece']:.3f}, MCE {c['mce']:.3f}, Brier {c['brier']:.3f}"
+                   " (uncalibrated fold models; bakebot calibrate fits a model's on these folds)")
     if show is not None:
         _show_errors(len(f["wrong"]), f["errors"], f["search_errors"])
 

@@ -223,7 +223,8 @@ def cross_validate(
 ) -> dict[str, Any]:
     """``k``-fold cross-validation over recipes: mean and spread over the folds, the share
     of all sentences right (each sentence scored once, on its gold sentence boundaries), and
-    the wrong sentences of all folds with what they got wrong (as ``bakebot evaluate model`` lists them).
+    the wrong sentences of all folds with what they got wrong (as ``bakebot evaluate model`` lists them),
+    and the calibration of the fold models' p on the sentences they did not see (ECE, MCE, Brier).
 
     ``config`` sets :class:`Grounder` parameters (``l2``, ``lexical_l2``, ``beam_width``, ...)
     for every fold's model, to compare settings on the same folds."""
@@ -238,6 +239,13 @@ def cross_validate(
         # every sentence of the corpus is tested once: the wrong ones of all folds, in corpus order
         wrong = sorted((w for v in values for w in v["wrong"]), key=lambda w: (w["recipe"], w["index"]))
         out[fs] = _summary(values) | total | {"errors": dict(errors.most_common()), "wrong": wrong}
+        if all("predictions" in v for v in values):
+            # the fold models are not calibrated: this is their p as the search gives it
+            from bakebot.evaluate.calibration import reliability
+
+            preds = [s for v in values for s in v["predictions"]]
+            rel = reliability([s["p"] for s in preds], [s["right"] for s in preds])
+            out[fs]["calibration"] = {k: round(getattr(rel, k), 4) for k in ("ece", "mce", "brier")}
     return out
 
 

@@ -27,12 +27,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from bakebot.errors import ModelError
 from bakebot.language.search import Candidate
+
+if TYPE_CHECKING:
+    import numpy as np
 
 METHODS = ("identity", "temperature")
 #: the range of temperatures :func:`fit_temperature` searches (log-uniformly)
@@ -126,6 +127,8 @@ def chosen_p(gaps: Sequence[float], T: float) -> float:
 
 def _padded(gaps: Sequence[Sequence[float]]) -> np.ndarray:
     """The gaps as one matrix, a row per sentence, padded with +inf (a candidate of p = 0)."""
+    import numpy as np  # numpy and scipy are imported when fitting, not when a model is loaded
+
     width = max((len(g) for g in gaps), default=0)
     out = np.full((len(gaps), max(width, 1)), np.inf)
     for i, g in enumerate(gaps):
@@ -136,6 +139,8 @@ def _padded(gaps: Sequence[Sequence[float]]) -> np.ndarray:
 def _chosen_logp(gaps: np.ndarray, T: float) -> tuple[np.ndarray, np.ndarray]:
     """log p and log (1 - p) of each sentence's chosen candidate at temperature ``T`` (rows of
     :func:`_padded`); a sentence with no other candidate has p = 1 at any temperature."""
+    import numpy as np
+
     with np.errstate(divide="ignore"):
         others = np.logaddexp.reduce(-gaps / T, axis=1)  # log sum_j exp(-gap_j / T)
     logp = -np.logaddexp(0.0, others)
@@ -146,10 +151,14 @@ def nll(gaps: Sequence[Sequence[float]], right: Sequence[bool], T: float) -> flo
     """The negative log-likelihood of the chosen candidates being ``right`` (Bernoulli with
     their p at temperature ``T``), per sentence; a wrong sentence whose chosen candidate is
     the only one (p = 1 at any T) adds a fixed, large penalty, not infinity."""
+    import numpy as np
+
     return _nll(_padded(gaps), np.asarray(right, dtype=bool), T)
 
 
 def _nll(gaps: np.ndarray, right: np.ndarray, T: float) -> float:
+    import numpy as np
+
     logp, log1mp = _chosen_logp(gaps, T)
     return float(-np.where(right, logp, np.maximum(log1mp, -50.0)).mean())
 
@@ -165,7 +174,8 @@ def fit_temperature(gaps: Sequence[Sequence[float]], right: Sequence[bool]) -> f
         raise ModelError("no sentences to fit the calibration on")
     if any(g < 0 for gs in gaps for g in gs):
         raise ModelError("gaps must be >= 0: how far each candidate scores below the chosen one")
-    import scipy.optimize  # imported when fitting, not when a model is loaded
+    import numpy as np
+    import scipy.optimize
 
     g, y = _padded(gaps), np.asarray(right, dtype=bool)
     # a grid over log T first (the likelihood need not be unimodal), then the best cell refined
