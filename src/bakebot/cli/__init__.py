@@ -23,7 +23,7 @@ if TYPE_CHECKING:
 #: does not pay for the imports of ``bakebot run`` or ``bakebot train``.
 COMMANDS = {
     "read": "read",
-    "train": "language", "parse": "language", "explain": "language", "bench": "language",
+    "train": "language", "calibrate": "language", "parse": "language", "explain": "language", "bench": "language",
     "run": "run", "trials": "run",
     "trace": "trace",
     "plan": "plan",
