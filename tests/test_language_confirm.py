@@ -215,12 +215,14 @@ def test_bakebot_run_asks_the_terminal_partner_and_saves_the_confirmed_plan(tmp_
         == 0
     assert _run_plan(auto) == _run_plan(none)  # the auto partner confirms the reading
     asked = tmp_path / "asked"
-    # three questions: step 2 gets the partner's hands, step 3 nonsense then yes, step 4 yes; then cooking
-    result = runner.invoke(app, ["run", recipe, "--partner", "terminal", "--out", str(asked)],
-                           input="do it for me\nwhat\n1\ny\n" + "done\n" * 20)
-    assert "ROBOT: Step 2," in result.output and "please answer with a number" in result.output
+    # the two least sure sentences (3 and 4, p 0.83 and 0.89): step 3 gets the partner's hands,
+    # step 4 nonsense then yes; then cooking
+    result = runner.invoke(app, ["run", recipe, "--partner", "terminal", "--questions", "2", "--out", str(asked)],
+                           input="do it for me\nwhat\n1\n" + "done\n" * 20)
+    assert "ROBOT: Step 3," in result.output and "please answer with a number" in result.output
+    assert "ROBOT: Step 2," not in result.output
     plan = _run_plan(asked)
-    assert plan[1] == ["human()"] and plan[2:4] == _run_plan(none)[2:4]
+    assert plan[2] == ["human()"] and plan[3] == _run_plan(none)[3]
     assert result.exit_code == 0, result.output
     resumed = runner.invoke(app, ["run", "--resume", str(asked), "--partner", "auto"])
     assert "ROBOT: Step" not in resumed.output  # the saved plan: nothing is asked again
