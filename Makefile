@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test test-slow check lint typecheck pytest model clean
+.PHONY: demo test test-slow check lint typecheck pytest model word-classes clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -36,6 +36,13 @@ test-slow: $(STAMP)
 
 model: $(STAMP)
 	$(BIN)/bakebot train --corpus $(or $(CORPUS),../shared/corpus)/bakebot/train --features full --seed 0 -o src/bakebot/data/model.json
+
+# the word classes the model's features read: vectors of the unlabelled, silver and training recipes' text
+# (never dev's), clustered; deterministic
+word-classes: $(STAMP)
+	$(BIN)/bakebot train-words --corpus $(or $(CORPUS),../shared/corpus)/unlabeled \
+		--corpus $(or $(CORPUS),../shared/corpus)/bakebot/silver --corpus $(or $(CORPUS),../shared/corpus)/bakebot/train \
+		--seed 0 -o src/bakebot/data/word_classes.json
 
 clean:
 	rm -rf $(VENV) build *.egg-info src/*.egg-info

@@ -24,6 +24,7 @@ if TYPE_CHECKING:
 COMMANDS = {
     "read": "read",
     "train": "language", "parse": "language", "explain": "language", "bench": "language",
+    "train-words": "words",
     "run": "run", "trials": "run",
     "trace": "trace",
     "plan": "plan",
