@@ -208,11 +208,11 @@ def test_data_hash_follows_the_labels_not_the_file_order(recipes: list[CorpusRec
 
 
 def test_each_feature_set_has_a_version_of_its_meaning() -> None:
-    assert set(FEATURE_SETS) == {"paper", "full"}
+    assert set(FEATURE_SETS) == {"paper", "full", "words"}
     for name, fs in FEATURE_SETS.items():
         assert fs.name == name
         assert feature_set_version(name) == fs.version >= 1
-    with pytest.raises(ModelError, match="feature_set must be one of paper, full; got 'spam'"):
+    with pytest.raises(ModelError, match="feature_set must be one of paper, full, words; got 'spam'"):
         feature_set_version("spam")
 
 
@@ -524,6 +524,9 @@ def test_an_ablated_group_gets_no_weight_and_the_rest_still_train(recipes: list[
 def test_the_feature_groups_cover_the_shipped_model_but_the_biases() -> None:
     weights = load_model().weights_
     for group in FEATURE_GROUPS:
+        if group == "wordclasses":  # only the ``words`` feature set reads the learned word classes
+            assert not any(in_groups(f, (group,)) for f in weights)
+            continue
         assert any(in_groups(f, (group,)) for f in weights), group
     rest = {f for f in weights if not in_groups(f, tuple(FEATURE_GROUPS))}
     assert rest and all(f.endswith(("|bias", "|first=True", "|first=False")) for f in rest), sorted(rest)

@@ -125,22 +125,27 @@ def folds_cmd(
     lexical_l2: LexicalL2 = None,
     margin: Margin = None,
     ablate: Ablate = None,
+    features: Annotated[
+        str, typer.Option(help="Feature set of the models: full, or words (full and the learned word classes).")
+    ] = "full",
     as_json: Json = False,
 ) -> None:
     """K-fold cross-validation of full-features models over a corpus's recipes (default: corpus/bakebot/train)."""
     from bakebot.evaluate.protocol import cross_validate
 
+    if features not in ("full", "words"):
+        raise BakebotError(f"--features must be full or words; got {features!r}")
     config = _config(l2, lexical_l2, margin, ablate)
     recipes = _load(_corpus_dirs(corpus, "bakebot/train"))
-    res = cross_validate(recipes, k=folds, seed=seed, cache=out / "cache", progress=_progress(as_json),
-                         config=config)
+    res = cross_validate(recipes, k=folds, seed=seed, feature_sets=(features,), cache=out / "cache",
+                         progress=_progress(as_json), config=config)
     if as_json:
         typer.echo(json.dumps(res, indent=2))
         return
-    f = res["full"]
+    f = res[features]
     if show:
         _show_wrong(f["wrong"], show)
-    typer.echo(f"{folds}-fold cross-validation over {res['recipes']} recipes, seed {seed}, full features"
+    typer.echo(f"{folds}-fold cross-validation over {res['recipes']} recipes, seed {seed}, {features} features"
                f"{_settings(res['config'])}")
     typer.echo(f"{'sentences right, all folds':36}{f['sentences_right']}/{f['sentences']} "
                f"({f['sentences_right'] / f['sentences']:.1%})")

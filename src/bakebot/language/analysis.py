@@ -17,6 +17,7 @@ from bakebot.language.lexicon import CUES, MIX_WORDS, OPENERS, STOPWORDS, WORD_C
 from bakebot.language.mentions import FULL, HEAD, NONE, IngredientWords, Mention, covered_positions, find_mentions
 from bakebot.language.numbers import NumberMention, temperatures, times
 from bakebot.language.text import clause_leads, tokenize
+from bakebot.language.wordclasses import UNKNOWN, word_class
 
 #: an action's anchors: (text anchor, list index of an unmentioned pour, number position)
 Anchors = tuple[int | None, int | None, int | None]
@@ -51,6 +52,12 @@ class SentenceAnalysis:
     mentioned: tuple[tuple[int, str], ...]  # (text position, ingredient) of the named ingredients, in text order
     named: frozenset[str]  # the ingredients named in full or by their head, not shadowed
     num_ctx: Mapping[int, tuple[str, ...]]  # the words before each number, by its word index
+    # learned word classes (bakebot.language.wordclasses): of the clause leads, and of the free words
+    lead_wc: tuple[str, ...]
+    free_wc: tuple[str, ...]
+    lead_sfx: tuple[str, ...]  # the inflection of each clause lead as written: "ing", "ed", or "base"
+    line_head: frozenset[str]  # the ingredients whose line's head noun the sentence says, when not their id's
+    wc_named: frozenset[str]  # the ingredients whose head noun's class a free word of the sentence has
 
     @classmethod
     def of(cls, text: str, ingredients: Sequence[IngredientWords]) -> SentenceAnalysis:
@@ -77,6 +84,8 @@ class SentenceAnalysis:
         for m in (*temps, *mins):
             before = [s for s in stems[max(0, m.word_index - 5) : m.word_index] if s not in STOPWORDS and s.isalpha()]
             num_ctx[m.word_index] = tuple(before[-3:])
+        free_words = {s for i, s in enumerate(stems) if i not in covered and s.isalpha() and s not in STOPWORDS}
+        free_wc = {word_class(s) for s in free_words}
         return cls(
             text=text,
             ingredients=ings,
@@ -103,6 +112,13 @@ class SentenceAnalysis:
             )),
             named=frozenset(iid for iid, m in mentions.items() if m.kind in (FULL, HEAD) and not m.shadowed),
             num_ctx=num_ctx,
+            lead_wc=tuple(sorted({word_class(v) for _, v in lead_at})),
+            free_wc=tuple(sorted(free_wc)),
+            lead_sfx=tuple(sorted({_inflection(tokens[i].word) for i, _ in lead_at if i < len(tokens)})),
+            line_head=frozenset(w.id for w in ings if w.line_head and w.line_head not in w.id_stems
+                                and w.line_head in present),
+            wc_named=frozenset(w.id for w in ings
+                               if any((c := word_class(h)) != UNKNOWN and c in free_wc for h in w.heads)),
         )
 
     def temperature_values(self) -> list[int]:
@@ -133,6 +149,15 @@ class SentenceAnalysis:
         if num is not None:
             return num.word_index, None, num.word_index
         return None, None, None
+
+
+def _inflection(word: str) -> str:
+    """A word's inflection class, as written: a participle ("baked", "using") or its base form."""
+    if len(word) > 4 and word.endswith("ing"):
+        return "ing"
+    if len(word) > 3 and word.endswith("ed"):
+        return "ed"
+    return "base"
 
 
 __all__ = ["NO_MENTION", "Anchors", "SentenceAnalysis"]

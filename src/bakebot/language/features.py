@@ -210,6 +210,8 @@ class FullFeatures:
     grows_depth: ClassVar[bool] = True
     lexical_penalty: ClassVar[bool] = True
     shared_step_parts: ClassVar[frozenset[int]] = frozenset({1})  # the order part
+    #: whether the features read the learned word classes (the ``wordclasses`` group: :class:`WordFeatures`)
+    word_classes: ClassVar[bool] = False
 
     sentence: SentenceAnalysis
 
@@ -315,6 +317,11 @@ class FullFeatures:
             out += [f"{k}|cls={c}" for c in s.classes]
             out += [f"{k}|lead={v}" for v in s.leads]
             out += [f"{k}|leadcls={c}" for c in s.lead_classes]
+            if self.word_classes:
+                out += [f"{k}|leadwc={c}" for c in s.lead_wc]
+                out += [f"{k}|leadsfx={x}" for x in s.lead_sfx]
+                if kind is Kind.HUMAN:
+                    out += [f"{k}|wc={c}" for c in s.free_wc]
             if kind in (Kind.HUMAN, Kind.WAIT, Kind.SCRAPE):
                 out += [f"{k}|bi={b}" for b in s.bigrams]
         if iid is not None:
@@ -385,6 +392,11 @@ class FullFeatures:
             if mk == NONE:
                 out += [f"pour|none|cat={c}|w={b}" for c in sorted(cats) for b in s.bow if b in _CUE_WORDS]
             out.append(f"pour|head={w.head}|m={mk}")
+        if self.word_classes:
+            if iid in s.line_head:
+                out.append(f"pour|linehead|m={mk}")  # its line's head noun: "garlic" of "1 clove garlic, minced"
+            if iid in s.wc_named:
+                out.append(f"pour|headwc|m={mk}")  # a word of its head noun's class: "mayo" for mayonnaise
         return out
 
     def _numbered(self, kind: Kind, arg: Any, used: bool | None) -> list[str]:
@@ -446,6 +458,10 @@ class FullFeatures:
                 if name == "human":
                     out += [f"stop|nohuman|w={w}" for w in s.uncovered_words]
                     out += [f"stop|nohuman|lead={v}" for v in s.leads]
+                    if self.word_classes:
+                        out += [f"stop|nohuman|leadwc={c}" for c in s.lead_wc]
+                        out += [f"stop|nohuman|wc={c}" for c in s.free_wc]
+                        out += [f"stop|nohuman|leadsfx={x}" for x in s.lead_sfx]
                     if s.named:
                         out.append(f"stop|nohuman|used={used}")
         if length > 0:
@@ -455,6 +471,8 @@ class FullFeatures:
             out += [f"empty|w={w}" for w in s.bow]
             out += [f"empty|cls={c}" for c in s.classes]
             out += [f"empty|lead={v}" for v in s.leads]
+            if self.word_classes:
+                out += [f"empty|leadwc={c}" for c in s.lead_wc]
             out += [f"empty|bi={b}" for b in s.bigrams]
         if s.times and not times_used:
             out.append("stop|time_unused")
@@ -462,6 +480,23 @@ class FullFeatures:
             out.append(f"stop|temp_unused|heated={preheated}")
         out.append(f"stop|bowl={bowl}|mixed={mixed}|mw={min(s.n_mixwords, 2)}")
         return tuple(out)
+
+
+@dataclass(frozen=True)
+class WordFeatures(FullFeatures):
+    """The ``full`` features and the learned word classes (:mod:`bakebot.language.wordclasses`): the
+    class of each clause's lead verb crossed with each kind and with a stop that asks no ``human()``
+    (so a verb no training sentence has, "crimp", is scored by the verbs of its class), the
+    classes of the free words for ``human()``, the leads' inflections ("using", "baked"), and a
+    pour's ingredient named by its line's head noun or by a word of its head noun's class.
+
+    A feature set of its own, beside ``full``: 4-fold cross-validation over train and dev did not
+    show it helping (``bakebot evaluate folds --features words``), so the shipped model does not
+    read it."""
+
+    name: ClassVar[str] = "words"
+    version: ClassVar[int] = 1
+    word_classes: ClassVar[bool] = True
 
 
 def order_features(okey: Key) -> tuple[str, ...]:
@@ -476,7 +511,7 @@ def order_features(okey: Key) -> tuple[str, ...]:
 
 
 #: the feature sets by name
-FEATURE_SETS: dict[str, type[FeatureSet]] = {f.name: f for f in (PaperFeatures, FullFeatures)}
+FEATURE_SETS: dict[str, type[FeatureSet]] = {f.name: f for f in (PaperFeatures, FullFeatures, WordFeatures)}
 
 
 def feature_set(name: str) -> type[FeatureSet]:
@@ -500,6 +535,10 @@ FEATURE_GROUPS: dict[str, tuple[str, ...]] = {
     "lines": ("|line=", "|head="),  # the words of a pour's ingredient line and its head noun
     "numbers": ("|unit=", "|nctx=", "|nonum", "_unused", "|of="),
     "state": ("|mixed=", "|pan=", "|heated=", "|bowl=", "|baked=", "|greased=", "|same=", "|used="),
+    # learned word classes (bakebot.language.wordclasses) of the clause leads and the free words, the leads'
+    # inflections, and an ingredient named by its line's head noun or by a word of its head's class (``words``
+    # features only)
+    "wordclasses": ("|wc=", "|leadwc=", "|leadsfx=", "|linehead", "|headwc"),
     "order": ("|ord=", "|skip=", "|lskip=", "|samepos=", "|prev=", "|len=", "|since=", "|nmix=", "|nth="),
 }
 
@@ -541,6 +580,7 @@ __all__ = [
     "FullFeatures",
     "PaperFeatures",
     "SeqContext",
+    "WordFeatures",
     "feature_set",
     "in_groups",
 ]

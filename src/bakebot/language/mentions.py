@@ -56,6 +56,7 @@ class IngredientWords:
     line_stems: frozenset[str]
     categories: frozenset[str]
     line_words: frozenset[str]
+    line_head: str = ""  # the line's head noun: "garlic" of "1 clove garlic, minced"
 
     @property
     def head(self) -> str:
@@ -84,7 +85,16 @@ def ingredient_words(iid: str, line: str) -> IngredientWords:
     line_stems = frozenset(s for s in toks if s.isalpha() and s not in _UNITS and s not in STOPWORDS) - set(id_stems)
     all_stems = frozenset(id_stems) | line_stems
     line_words = frozenset(t.stem for t in tokenize(line))
-    return IngredientWords(iid, id_stems, line_stems, categories_of(all_stems), line_words)
+    return IngredientWords(iid, id_stems, line_stems, categories_of(all_stems), line_words, _line_head(line))
+
+
+def _line_head(line: str) -> str:
+    """The head noun of an ingredient line: the last naming word before its first comma, its
+    quantities, units, descriptions and notes in brackets left out ("1 clove garlic, minced": garlic)."""
+    name = re.sub(r"\([^)]*\)", " ", line).split(",")[0]
+    words = [t.stem for t in tokenize(name)]
+    words = [s for s in words if s.isalpha() and s not in _UNITS and s not in STOPWORDS and s not in DESCRIPTORS]
+    return words[-1] if words else ""
 
 
 @dataclass(frozen=True, slots=True)
